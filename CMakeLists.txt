@@ -1,0 +1,52 @@
+cmake_minimum_required(VERSION 3.25)
+project(glskin VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(GLSKIN_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(GLSKIN_BUILD_TESTS "Build the test suite" ON)
+
+add_compile_options(-Wall -Wextra -Wno-missing-field-initializers)
+if(GLSKIN_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+# Every dependency is a Debian package (see third_party/README.md).
+find_package(glm REQUIRED)
+find_package(TinyGLTF REQUIRED)
+find_package(nlohmann_json REQUIRED)
+find_package(glfw3 REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
+pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+pkg_check_modules(EGL REQUIRED IMPORTED_TARGET egl)
+
+# Shared compile settings for glskin's own libraries.
+add_library(glskin_options INTERFACE)
+target_include_directories(glskin_options INTERFACE ${CMAKE_SOURCE_DIR}/src)
+target_compile_definitions(glskin_options INTERFACE GLM_ENABLE_EXPERIMENTAL)
+target_link_libraries(glskin_options INTERFACE glm::glm)
+
+# Layers, bottom up (DESIGN.md: an arrow means "may include").
+add_subdirectory(src/math)
+add_subdirectory(src/scene)
+add_subdirectory(src/gltf)
+add_subdirectory(src/anim)
+add_subdirectory(src/skin)
+add_subdirectory(src/image)
+add_subdirectory(src/context)
+add_subdirectory(src/gpu)
+add_subdirectory(src/app)
+add_subdirectory(tools)
+
+if(GLSKIN_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

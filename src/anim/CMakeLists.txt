@@ -1,0 +1,1 @@
+# glskin_anim: to be written

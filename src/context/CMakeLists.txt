@@ -1,0 +1,1 @@
+# glskin_context: to be written

@@ -1,0 +1,1 @@
+# glskin_gltf: to be written

@@ -1,0 +1,1 @@
+# glskin_gpu: to be written

@@ -1,0 +1,1 @@
+# glskin_image: to be written

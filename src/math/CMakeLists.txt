@@ -1,0 +1,4 @@
+add_library(glskin_math STATIC
+  placeholder.cpp
+)
+target_link_libraries(glskin_math PUBLIC glskin_options)

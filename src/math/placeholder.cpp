@@ -1,0 +1,1 @@
+// Replaced as src/math gains its sources.

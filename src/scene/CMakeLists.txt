@@ -1,0 +1,5 @@
+add_library(glskin_scene STATIC
+  hierarchy.cpp
+  transform.cpp
+)
+target_link_libraries(glskin_scene PUBLIC glskin_options glskin_math)

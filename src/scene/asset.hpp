@@ -1,0 +1,167 @@
+// The asset's plain data: what a glTF file describes, decoded into glskin's own types.
+//
+// Immutable after loading: nothing here points at GL objects or evaluator state. Every index is an
+// index into the matching vector of Asset (-1 = none). Vertex attributes are decoded to floats (and
+// joints to uint16) whatever their component type in the file, so later layers never see accessors.
+#pragma once
+
+#include <glm/glm.hpp>
+#include <glm/gtc/quaternion.hpp>
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace glskin::scene {
+
+// Translation, rotation, scale: local = T * R * S (glTF 2.0, 5.25 "Node").
+struct Transform {
+  glm::vec3 translation{0.0f};
+  glm::quat rotation{1.0f, 0.0f, 0.0f, 0.0f};  // glm order (w, x, y, z); glTF stores (x, y, z, w)
+  glm::vec3 scale{1.0f};
+
+  glm::mat4 matrix() const;
+};
+
+struct Node {
+  std::string name;
+  int parent = -1;            // filled by compute_hierarchy()
+  std::vector<int> children;  // as listed in the file
+  // A node has either a matrix or TRS. A matrix node that is animated is invalid glTF; the loader
+  // decomposes a matrix into `rest` when it can, and keeps the original in `matrix`.
+  bool has_matrix = false;
+  glm::mat4 matrix{1.0f};
+  Transform rest;  // the node's own TRS (the bind/rest local transform)
+  int mesh = -1;
+  int skin = -1;
+  int camera = -1;
+  std::vector<float> weights;  // morph weights overriding mesh.weights (empty = use the mesh's)
+};
+
+enum class PrimitiveMode : uint8_t { Points, Lines, LineLoop, LineStrip, Triangles, TriangleStrip, TriangleFan };
+
+struct MorphTarget {
+  std::vector<glm::vec3> positions;  // displacements; empty when the target has none
+  std::vector<glm::vec3> normals;
+};
+
+struct Primitive {
+  PrimitiveMode mode = PrimitiveMode::Triangles;
+  std::vector<glm::vec3> positions;
+  std::vector<glm::vec3> normals;          // empty when the file has none (renderer computes flat)
+  std::vector<glm::vec2> texcoords0;       // empty when absent
+  std::vector<glm::u16vec4> joints0;       // empty when unskinned; indices into Skin::joints
+  std::vector<glm::vec4> weights0;         // same size as joints0, renormalized to sum 1 by the loader
+  std::vector<glm::u16vec4> joints1;       // JOINTS_1 / WEIGHTS_1: influences 5..8, empty when absent
+  std::vector<glm::vec4> weights1;
+  std::vector<uint32_t> indices;           // empty = non-indexed
+  std::vector<MorphTarget> targets;
+  int material = -1;
+};
+
+struct Mesh {
+  std::string name;
+  std::vector<Primitive> primitives;
+  std::vector<float> weights;  // default morph weights
+};
+
+struct Skin {
+  std::string name;
+  std::vector<int> joints;                        // node indices
+  std::vector<glm::mat4> inverse_bind_matrices;   // one per joint; identity when the file has none
+  int skeleton = -1;
+};
+
+enum class Interpolation : uint8_t { Step, Linear, CubicSpline };
+enum class TargetPath : uint8_t { Translation, Rotation, Scale, Weights };
+
+// One glTF animation sampler. `values` is flat: `components` floats per element, in file order.
+// For rotations the 4 components are (x, y, z, w) as glTF stores them. For CUBICSPLINE each key
+// holds three elements in a row: in-tangent, value, out-tangent (glTF 2.0, Appendix C).
+// For weights, `components` = the number of morph targets.
+struct Sampler {
+  std::vector<float> times;   // strictly increasing, validated by the loader
+  std::vector<float> values;
+  int components = 0;
+  Interpolation interpolation = Interpolation::Linear;
+};
+
+struct Channel {
+  int sampler = -1;
+  int node = -1;
+  TargetPath path = TargetPath::Translation;
+};
+
+struct Animation {
+  std::string name;
+  std::vector<Sampler> samplers;
+  std::vector<Channel> channels;
+  float start = 0.0f;     // smallest key time over all samplers
+  float duration = 0.0f;  // largest key time over all samplers (glTF clips start at t = 0)
+};
+
+struct Image {
+  std::string uri;        // for messages; empty for embedded
+  int width = 0;
+  int height = 0;
+  std::vector<uint8_t> rgba;  // 8-bit RGBA, rows top to bottom; empty when it could not be read
+};
+
+enum class Wrap : uint8_t { Repeat, ClampToEdge, MirroredRepeat };
+
+struct Texture {
+  int image = -1;
+  bool mag_linear = true;
+  bool min_linear = true;
+  bool mipmaps = true;
+  Wrap wrap_s = Wrap::Repeat;
+  Wrap wrap_t = Wrap::Repeat;
+};
+
+enum class AlphaMode : uint8_t { Opaque, Mask, Blend };
+
+struct Material {
+  std::string name;
+  glm::vec4 base_color_factor{1.0f};
+  int base_color_texture = -1;  // index into Asset::textures
+  int base_color_texcoord = 0;
+  bool double_sided = false;
+  AlphaMode alpha_mode = AlphaMode::Opaque;
+  float alpha_cutoff = 0.5f;
+};
+
+struct Camera {
+  std::string name;
+  bool perspective = true;
+  float yfov = 0.8f;        // radians
+  float aspect = 0.0f;      // 0 = use the viewport's
+  float znear = 0.01f;
+  float zfar = 0.0f;        // 0 = infinite
+  float xmag = 1.0f, ymag = 1.0f;  // orthographic
+};
+
+struct Scene {
+  std::string name;
+  std::vector<int> roots;
+};
+
+struct Asset {
+  std::string source_path;
+  std::vector<Node> nodes;
+  std::vector<Mesh> meshes;
+  std::vector<Skin> skins;
+  std::vector<Animation> animations;
+  std::vector<Material> materials;
+  std::vector<Texture> textures;
+  std::vector<Image> images;
+  std::vector<Camera> cameras;
+  std::vector<Scene> scenes;
+  int default_scene = 0;  // the file's `scene`, else 0 (or -1 when there are no scenes)
+
+  // Derived by compute_hierarchy(): every node reachable from any scene, parents before children.
+  std::vector<int> node_order;
+
+  std::vector<std::string> warnings;  // non-fatal findings (renormalized weights, missing image, ...)
+};
+
+}  // namespace glskin::scene

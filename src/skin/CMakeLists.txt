@@ -1,0 +1,1 @@
+# glskin_skin: to be written
