@@ -39,12 +39,22 @@ add_subdirectory(src/math)
 add_subdirectory(src/scene)
 add_subdirectory(src/gltf)
 add_subdirectory(src/anim)
+add_subdirectory(src/anim/path)
 add_subdirectory(src/skin)
 add_subdirectory(src/image)
 add_subdirectory(src/context)
 add_subdirectory(src/gpu)
 add_subdirectory(src/app)
 add_subdirectory(tools)
+
+# The public glTF samples beside the checkout (absent in a user's clone): tests that read them are
+# registered only when the folder exists, under the ctest label "samples".
+set(GLSKIN_SAMPLES_DIR "${CMAKE_SOURCE_DIR}/../shared/gltf-samples" CACHE PATH "glTF sample models")
+if(EXISTS "${GLSKIN_SAMPLES_DIR}/README.md")
+  set(GLSKIN_HAVE_SAMPLES ON)
+else()
+  set(GLSKIN_HAVE_SAMPLES OFF)
+endif()
 
 if(GLSKIN_BUILD_TESTS)
   enable_testing()

@@ -1,0 +1,1 @@
+# glskin_anim_path: path animation (to be written)
