@@ -1,0 +1,7 @@
+add_executable(test_context_headless test_context_headless.cpp)
+target_link_libraries(test_context_headless PRIVATE glskin_context GTest::gtest_main)
+gtest_discover_tests(test_context_headless DISCOVERY_TIMEOUT 60)
+
+add_executable(test_context_parse test_context_parse.cpp)
+target_link_libraries(test_context_parse PRIVATE glskin_context GTest::gtest_main)
+gtest_discover_tests(test_context_parse DISCOVERY_TIMEOUT 60)
