@@ -1,1 +1,3 @@
-
+# Generator of the bundled default asset (assets/tentacle.gltf). Writes JSON itself: no tinygltf here.
+add_executable(glskin_make_tentacle make_tentacle.cpp)
+target_link_libraries(glskin_make_tentacle PRIVATE glskin_options nlohmann_json::nlohmann_json)
