@@ -139,13 +139,14 @@ struct ClientFunctions {
   PFNEGLGETPLATFORMDISPLAYEXTPROC get_platform_display = nullptr;
   PFNEGLQUERYDEVICESEXTPROC query_devices = nullptr;
   PFNEGLQUERYDEVICESTRINGEXTPROC query_device_string = nullptr;
+  const char* query_error = "EGL_SUCCESS";  // of eglQueryString(EGL_NO_DISPLAY, EGL_EXTENSIONS)
 };
 
 ClientFunctions load_client_functions() {
   ClientFunctions f;
   // EGL_NO_DISPLAY asks for the client extensions (EGL_EXT_client_extensions).
   const char* client = eglQueryString(EGL_NO_DISPLAY, EGL_EXTENSIONS);
-  eglGetError();  // a NULL string leaves an error we do not want to report later
+  f.query_error = egl_error_name(eglGetError());
   if (has_extension(client, "EGL_EXT_platform_base")) {
     f.get_platform_display =
         reinterpret_cast<PFNEGLGETPLATFORMDISPLAYEXTPROC>(eglGetProcAddress("eglGetPlatformDisplayEXT"));
@@ -244,7 +245,8 @@ std::unique_ptr<Context> create_on_display(EGLDisplay display, const std::string
 std::unique_ptr<Context> create_egl(std::string* error) {
   const ClientFunctions f = load_client_functions();
   if (!f.get_platform_display) {
-    *error = "egl: no eglGetPlatformDisplayEXT (EGL_EXT_platform_base missing)";
+    *error = std::string("egl: no EGL_EXT_platform_base in the client extensions, so no ") +
+             "eglGetPlatformDisplayEXT (eglQueryString " + f.query_error + ")";
     return nullptr;
   }
   std::string device_note;

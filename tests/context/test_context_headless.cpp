@@ -5,6 +5,7 @@
 
 #include <array>
 #include <cstdint>
+#include <cstdio>
 #include <string>
 #include <vector>
 
@@ -131,6 +132,8 @@ void check_backend(Backend backend, const std::string& expected_name_prefix,
   EXPECT_EQ(ctx->backend_name().rfind(expected_name_prefix, 0), 0u) << ctx->backend_name();
   const Gl gl = load_gl(*ctx);
   expect_core_llvmpipe(gl);
+  std::printf("%s: %s | %s\n", ctx->backend_name().c_str(), gl_string(gl, GL_VERSION).c_str(),
+              gl_string(gl, GL_RENDERER).c_str());
   expect_all_pixels(clear_fbo_and_read(gl, 7, 5, colour), bytes);
 }
 
