@@ -1,1 +1,12 @@
-# glskin_image: to be written
+# glskin_image: PNG read/write (Debian's compiled stb: no STB_*_IMPLEMENTATION here), image metrics,
+# diff images and contact sheets. No GL.
+add_library(glskin_image STATIC
+  image.cpp
+  png_io.cpp
+  compare.cpp
+  layout.cpp
+)
+target_link_libraries(glskin_image
+  PUBLIC glskin_options
+  PRIVATE PkgConfig::STB
+)

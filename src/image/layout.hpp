@@ -1,0 +1,28 @@
+// Resampling and contact sheets: many frames in one picture, for demos and failure reports.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "image/image.hpp"
+
+namespace glskin::image {
+
+// Box-filter resample to width × height: each output pixel is the area-weighted mean of the source
+// pixels its footprint covers (straight, not premultiplied, alpha), rounded to nearest. Returns an
+// empty image (0×0) for a non-positive target size or an empty or inconsistent source.
+Image resize_box(const Image& img, int width, int height);
+
+// A contact sheet of frames in row-major order. Each frame keeps its aspect ratio and is scaled down
+// (resize_box, never up) to fit cell_w × cell_h. Every cell is as large as the largest scaled frame
+// (at most cell_w × cell_h) and holds its frame centred (offset rounded down). `columns` columns
+// (0 = ceil(sqrt(n)); capped at n), cells separated by a 2-px gap, no outer border. Background and
+// gaps are background_rgba, read as 0xRRGGBBAA. Returns an empty image for no frames or a
+// non-positive cell size; an empty frame leaves its cell background.
+Image contact_sheet(const std::vector<Image>& frames, int cell_w, int cell_h, int columns,
+                    uint32_t background_rgba);
+
+// The gap between contact-sheet cells, in pixels.
+constexpr int kContactSheetGap = 2;
+
+}  // namespace glskin::image

@@ -1,0 +1,17 @@
+// PNG files through stb (stb_image_write to write, stb_image to read).
+#pragma once
+
+#include <string>
+
+#include "image/image.hpp"
+
+namespace glskin::image {
+
+// Writes img as an 8-bit RGBA PNG. Returns "" on success, else a one-line reason naming the path.
+std::string write_png(const std::string& path, const Image& img);
+
+// Reads any file stb_image can decode (PNG, JPEG, BMP, TGA, ...) into RGBA8, top row first.
+// Returns "" on success, else a one-line reason naming the path; `out` is left untouched on error.
+std::string read_png(const std::string& path, Image& out);
+
+}  // namespace glskin::image

@@ -1,0 +1,12 @@
+add_executable(test_image_png test_image_png.cpp)
+# stb directly too: the tests write grey PNGs and BMPs to check read_png's conversion to RGBA8.
+target_link_libraries(test_image_png PRIVATE glskin_image PkgConfig::STB GTest::gtest_main)
+gtest_discover_tests(test_image_png DISCOVERY_TIMEOUT 60)
+
+add_executable(test_image_compare test_image_compare.cpp)
+target_link_libraries(test_image_compare PRIVATE glskin_image GTest::gtest_main)
+gtest_discover_tests(test_image_compare DISCOVERY_TIMEOUT 60)
+
+add_executable(test_image_layout test_image_layout.cpp)
+target_link_libraries(test_image_layout PRIVATE glskin_image GTest::gtest_main)
+gtest_discover_tests(test_image_layout DISCOVERY_TIMEOUT 60)
