@@ -1,0 +1,54 @@
+// Clip evaluation: time → local TRS → world matrices → joint palettes and morph weights.
+#pragma once
+
+#include "anim/pose.hpp"
+#include "scene/asset.hpp"
+
+#include <cstdint>
+#include <vector>
+
+namespace glskin::anim {
+
+// Evaluates an asset's animations into a Pose. The asset must outlive the evaluator, must not change
+// while it lives, and must have had scene::compute_hierarchy run on it (world matrices follow
+// asset.node_order; a node missing from it is treated as a root).
+//
+// Everything is allocated in the constructor; evaluate() allocates nothing. Each channel keeps a key
+// cursor between calls, so forward playback needs no search. Malformed channels (node or sampler
+// out of range, wrong component count, too few values) are skipped, never a crash.
+class Evaluator {
+ public:
+  explicit Evaluator(const scene::Asset& asset);
+
+  // Samples animation `animation` (-1, or any index out of range = the rest pose: every node's own
+  // TRS / matrix) at `time` seconds, clamped to the keys; looping is the caller's job. A node with a
+  // matrix and no animated TRS channel uses its matrix. Palettes: world(joint) × inverseBind(joint).
+  const Pose& evaluate(int animation, float time);
+  const Pose& pose() const { return pose_; }
+
+ private:
+  struct Channel {
+    const scene::Sampler* sampler;
+    int node;
+    int width;  // floats written: the sampler's components, at most the node's morph weight count
+    scene::TargetPath path;
+    int cursor;
+  };
+
+  void select(int animation);
+
+  const scene::Asset& asset_;
+  Pose pose_;
+  std::vector<scene::Transform> rest_;
+  std::vector<std::vector<float>> rest_weights_;
+  std::vector<int> order_;   // parents before children
+  std::vector<int> parent_;  // -1 for roots (and for a parent not placed before its child)
+  std::vector<uint8_t> use_matrix_;
+  std::vector<std::vector<int>> skin_joints_;  // per skin: joint node, -1 when out of range
+  std::vector<Channel> channels_;              // every animation's valid channels, back to back
+  std::vector<int> channel_begin_;             // per animation, plus one past the end
+  std::vector<float> scratch_;                 // one sampled element (weights may be wide)
+  int current_ = -2;                           // the animation pose_.local was last reset for
+};
+
+}  // namespace glskin::anim
