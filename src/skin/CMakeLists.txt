@@ -1,1 +1,6 @@
-# glskin_skin: to be written
+# glskin_skin: CPU reference skinning (LBS) and animated bounds.
+add_library(glskin_skin STATIC
+  bounds.cpp
+  lbs.cpp
+)
+target_link_libraries(glskin_skin PUBLIC glskin_anim)
