@@ -1,1 +1,0 @@
-// Replaced as src/math gains its sources.

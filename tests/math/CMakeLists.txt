@@ -1,0 +1,5 @@
+foreach(name curves easing arc_length quaternion euler)
+  add_executable(test_math_${name} test_math_${name}.cpp)
+  target_link_libraries(test_math_${name} PRIVATE glskin_math GTest::gtest_main)
+  gtest_discover_tests(test_math_${name} DISCOVERY_TIMEOUT 60)
+endforeach()
