@@ -3,9 +3,11 @@
 #include <GL/glcorearb.h>  // types and enums only: GL_GLEXT_PROTOTYPES is not defined
 #include <gtest/gtest.h>
 
+#include <dirent.h>
 #include <array>
 #include <cstdint>
 #include <cstdio>
+#include <fstream>
 #include <string>
 #include <vector>
 
@@ -170,6 +172,39 @@ TEST(ContextHeadless, RepeatedCreateAndDestroyKeepsWorking) {
     check_backend(i % 2 ? Backend::OsMesa : Backend::Egl, i % 2 ? "osmesa" : "egl (", {f, f, f, 1.0f},
                   {v, v, v, 255});
   }
+}
+
+// Linux's view of the process: threads (llvmpipe starts rasterizer threads per screen) and open files.
+int thread_count() {
+  std::ifstream status("/proc/self/status");
+  for (std::string line; std::getline(status, line);) {
+    if (line.rfind("Threads:", 0) == 0) return std::stoi(line.substr(8));
+  }
+  return -1;
+}
+
+int open_file_count() {
+  int n = 0;
+  DIR* dir = opendir("/proc/self/fd");
+  if (!dir) return -1;
+  while (readdir(dir)) ++n;
+  closedir(dir);
+  return n;
+}
+
+TEST(ContextHeadless, DestroyingEglReleasesItsThreadsAndFiles) {
+  // Mesa's OSMesa keeps one screen (and its threads) for the whole process by design, so only
+  // EGL, whose display glskin terminates, can be checked this way.
+  const int threads_before = thread_count(), files_before = open_file_count();
+  ASSERT_GT(threads_before, 0);
+  for (int i = 0; i < 5; ++i) {
+    std::string error;
+    auto ctx = create_headless(Backend::Egl, &error);
+    ASSERT_NE(ctx, nullptr) << error;
+    expect_all_pixels(clear_fbo_and_read(load_gl(*ctx), 2, 2, kClear), kClearBytes);
+  }
+  EXPECT_EQ(thread_count(), threads_before);
+  EXPECT_EQ(open_file_count(), files_before);
 }
 
 TEST(ContextHeadless, TwoLiveEglContextsShareTheDisplaySafely) {
