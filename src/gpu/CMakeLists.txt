@@ -1,1 +1,44 @@
-# glskin_gpu: to be written
+# glskin_gpu: the GL function table, shaders (built into the binary), mesh upload, the renderer.
+
+# shaders/<name>.<stage> → ${CMAKE_CURRENT_BINARY_DIR}/shaders/<name>_<stage>.cpp with a raw string.
+set(GLSKIN_SHADER_DIR ${CMAKE_SOURCE_DIR}/shaders)
+set(glskin_shaders
+  skin.vert kSkinVert
+  mesh.frag kMeshFrag
+  lines.vert kLinesVert
+  lines.frag kLinesFrag
+)
+set(glskin_shader_sources)
+list(LENGTH glskin_shaders shader_list_length)
+math(EXPR shader_last "${shader_list_length} - 1")
+foreach(i RANGE 0 ${shader_last} 2)
+  math(EXPR j "${i} + 1")
+  list(GET glskin_shaders ${i} shader_file)
+  list(GET glskin_shaders ${j} shader_symbol)
+  string(REPLACE "." "_" shader_stem ${shader_file})
+  set(generated ${CMAKE_CURRENT_BINARY_DIR}/shaders/${shader_stem}.cpp)
+  add_custom_command(
+    OUTPUT ${generated}
+    COMMAND ${CMAKE_COMMAND} -DINPUT=${GLSKIN_SHADER_DIR}/${shader_file} -DOUTPUT=${generated}
+            -DSYMBOL=${shader_symbol} -P ${CMAKE_CURRENT_SOURCE_DIR}/embed_shader.cmake
+    DEPENDS ${GLSKIN_SHADER_DIR}/${shader_file} ${CMAKE_CURRENT_SOURCE_DIR}/embed_shader.cmake
+    COMMENT "Embedding shader ${shader_file}"
+    VERBATIM)
+  list(APPEND glskin_shader_sources ${generated})
+endforeach()
+
+add_library(glskin_gpu STATIC
+  gl_api.cpp
+  shader.cpp
+  framebuffer.cpp
+  camera.cpp
+  gpu_asset.cpp
+  renderer.cpp
+  debug_lines.cpp
+  skin_capture.cpp
+  ${glskin_shader_sources}
+)
+target_link_libraries(glskin_gpu PUBLIC glskin_scene)
+if(TARGET glskin_anim)
+  target_link_libraries(glskin_gpu PUBLIC glskin_anim)
+endif()

@@ -1,0 +1,45 @@
+#version 330 core
+// Linear blend skinning (Magnenat-Thalmann et al. 1988): the vertex is moved by the weighted sum of
+// its 4 joints' palette matrices, palette[j] = world(joint j) * inverseBind(j) (glTF 2.0, 3.7.3).
+
+layout(location = 0) in vec3 a_position;
+layout(location = 1) in vec3 a_normal;
+layout(location = 2) in vec2 a_texcoord0;
+layout(location = 3) in uvec4 a_joints0;
+layout(location = 4) in vec4 a_weights0;
+
+uniform mat4 u_view_projection;
+// Unskinned: the node's world matrix and its inverse transpose. Skinned meshes ignore the mesh
+// node's own transform (glTF 2.0, 3.7.3.3): the palette already holds world-space joints.
+uniform mat4 u_model;
+uniform mat3 u_normal_matrix;
+uniform bool u_skinned;
+// The joint palette: 4 RGBA32F texels per mat4 column by column, so ~16M texels allow far more
+// joints than a uniform block's 16 KB minimum (256 matrices).
+uniform samplerBuffer u_palette;
+
+out vec3 v_world_position;
+out vec3 v_world_normal;
+out vec2 v_texcoord0;
+
+mat4 palette_matrix(uint joint) {
+  int base = int(joint) * 4;
+  return mat4(texelFetch(u_palette, base), texelFetch(u_palette, base + 1), texelFetch(u_palette, base + 2),
+              texelFetch(u_palette, base + 3));
+}
+
+void main() {
+  mat4 model = u_model;
+  mat3 normal_matrix = u_normal_matrix;
+  if (u_skinned) {
+    model = a_weights0.x * palette_matrix(a_joints0.x) + a_weights0.y * palette_matrix(a_joints0.y) +
+            a_weights0.z * palette_matrix(a_joints0.z) + a_weights0.w * palette_matrix(a_joints0.w);
+    // Normals transform by the inverse transpose, which keeps them outward under mirroring too.
+    normal_matrix = transpose(inverse(mat3(model)));
+  }
+  vec4 world = model * vec4(a_position, 1.0);
+  v_world_position = world.xyz;
+  v_world_normal = normal_matrix * a_normal;
+  v_texcoord0 = a_texcoord0;
+  gl_Position = u_view_projection * world;
+}

@@ -1,0 +1,69 @@
+// The skinned renderer: draws one scene of an uploaded asset, in a given pose, into its Framebuffer.
+#pragma once
+
+#include "anim/pose.hpp"
+#include "gpu/camera.hpp"
+#include "gpu/framebuffer.hpp"
+#include "gpu/gl_api.hpp"
+#include "gpu/gpu_asset.hpp"
+#include "scene/asset.hpp"
+
+#include <glm/glm.hpp>
+
+#include <cstdint>
+#include <string>
+
+namespace glskin::gpu {
+
+struct RenderOptions {
+  int width = 640;
+  int height = 480;
+  uint32_t background = 0x30343c;  // sRGB 0xRRGGBB, written to the image as is
+  // The direction the light travels (as glTF's KHR_lights_punctual); normalized by the renderer.
+  glm::vec3 light_direction{-0.35f, -0.6f, -0.72f};
+  glm::vec3 light_color{0.8f};    // linear
+  glm::vec3 ambient_color{0.2f};  // linear
+  bool cull_back_faces = true;    // doubleSided materials are never culled
+};
+
+// Per-fragment colour (mesh.frag): srgb(base * (ambient + max(dot(n, -light_direction), 0) * light)),
+// base = baseColorFactor * texture(texcoord 0). Opaque and MASK draws first, then BLEND ones.
+class Renderer {
+ public:
+  explicit Renderer(const GlApi& gl);
+  ~Renderer();
+  Renderer(const Renderer&) = delete;
+  Renderer& operator=(const Renderer&) = delete;
+
+  // Builds the shaders (first call) and uploads the asset's meshes, textures and palette buffers,
+  // replacing any previous asset. Returns "" or the reason.
+  std::string upload(const scene::Asset& asset);
+
+  // Draws every node of scene `scene` that has a mesh, with node world matrices and skin palettes
+  // from `pose`, into framebuffer() (resized to options.width x height). The asset must be the one
+  // uploaded. Leaves the multisampled framebuffer bound so DebugLines can draw on top. Returns "" or
+  // the reason nothing was drawn (no upload, bad size). Allocates nothing once the size is stable.
+  std::string draw(const scene::Asset& asset, int scene, const anim::Pose& pose, const Camera& camera,
+                   const RenderOptions& options);
+
+  Framebuffer& framebuffer() { return framebuffer_; }
+  const GpuAsset& gpu_asset() const { return gpu_asset_; }
+
+ private:
+  std::string build();
+  void draw_node(const scene::Asset& asset, int node, const anim::Pose& pose, const RenderOptions& options,
+                 bool blend_pass);
+
+  const GlApi& gl_;
+  Framebuffer framebuffer_;
+  GpuAsset gpu_asset_;
+  GLuint program_ = 0;
+  GLuint white_texture_ = 0;
+  struct Locations {
+    GLint view_projection = -1, model = -1, normal_matrix = -1, skinned = -1, palette = -1;
+    GLint base_color_factor = -1, base_color_texture = -1, light_direction = -1, light_color = -1;
+    GLint ambient_color = -1, alpha_mode = -1, alpha_cutoff = -1;
+  } loc_;
+};
+
+}  // namespace glskin::gpu

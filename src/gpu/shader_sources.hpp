@@ -1,0 +1,12 @@
+// The GLSL sources of shaders/, compiled into the binary (embed_shader.cmake) so glskin runs from any
+// folder.
+#pragma once
+
+namespace glskin::gpu::shaders {
+
+extern const char* const kSkinVert;   // shaders/skin.vert: linear blend skinning, 4 influences
+extern const char* const kMeshFrag;   // shaders/mesh.frag: directional light + ambient, sRGB output
+extern const char* const kLinesVert;  // shaders/lines.vert: debug lines and points
+extern const char* const kLinesFrag;  // shaders/lines.frag
+
+}  // namespace glskin::gpu::shaders

@@ -1,0 +1,96 @@
+#include "gpu/skin_capture.hpp"
+
+#include "gpu/gpu_asset.hpp"
+#include "gpu/shader.hpp"
+#include "gpu/shader_sources.hpp"
+
+#include <glm/gtc/type_ptr.hpp>
+
+namespace glskin::gpu {
+
+std::string capture_skinned_positions(const GlApi& gl, const scene::Primitive& primitive,
+                                      const std::vector<glm::mat4>& palette, std::vector<glm::vec3>& out,
+                                      std::vector<glm::vec3>* normals, const glm::mat4& model) {
+  out.clear();
+  if (normals != nullptr) normals->clear();
+  // Captured per vertex in vertex order: drop the indices and keep the attributes as they are.
+  scene::Primitive points = primitive;
+  points.mode = scene::PrimitiveMode::Points;
+  points.indices.clear();
+  const size_t count = points.positions.size();
+  if (count == 0) return "";
+
+  ProgramSource source;
+  source.vertex = shaders::kSkinVert;
+  source.feedback_varyings = {"v_world_position", "v_world_normal"};
+  GLuint program = 0;
+  if (std::string error = build_program(gl, source, program); !error.empty())
+    return "capture program: " + error;
+
+  GpuPrimitive gpu;
+  if (std::string error = upload_primitive(gl, points, "primitive", gpu); !error.empty()) {
+    gl.DeleteProgram(program);
+    return error;
+  }
+  GpuPalette gpu_palette;
+  if (std::string error = create_palette(gl, static_cast<int>(palette.size()), gpu_palette); !error.empty()) {
+    release_primitive(gl, gpu);
+    gl.DeleteProgram(program);
+    return error;
+  }
+  write_palette(gl, gpu_palette, palette);
+
+  GLuint feedback = 0;
+  const size_t stride = 2 * sizeof(glm::vec3);
+  gl.GenBuffers(1, &feedback);
+  gl.BindBuffer(GL_TRANSFORM_FEEDBACK_BUFFER, feedback);
+  gl.BufferData(GL_TRANSFORM_FEEDBACK_BUFFER, static_cast<GLsizeiptr>(count * stride), nullptr,
+                GL_STATIC_READ);
+  gl.BindBufferBase(GL_TRANSFORM_FEEDBACK_BUFFER, 0, feedback);
+
+  gl.UseProgram(program);
+  const glm::mat4 identity(1.0f);
+  const glm::mat3 normal_matrix = glm::transpose(glm::inverse(glm::mat3(model)));
+  gl.UniformMatrix4fv(gl.GetUniformLocation(program, "u_view_projection"), 1, GL_FALSE,
+                      glm::value_ptr(identity));
+  gl.UniformMatrix4fv(gl.GetUniformLocation(program, "u_model"), 1, GL_FALSE, glm::value_ptr(model));
+  gl.UniformMatrix3fv(gl.GetUniformLocation(program, "u_normal_matrix"), 1, GL_FALSE,
+                      glm::value_ptr(normal_matrix));
+  gl.Uniform1i(gl.GetUniformLocation(program, "u_skinned"), gpu.has_joints ? 1 : 0);
+  gl.Uniform1i(gl.GetUniformLocation(program, "u_palette"), 0);
+  gl.ActiveTexture(GL_TEXTURE0);
+  gl.BindTexture(GL_TEXTURE_BUFFER, gpu_palette.texture);
+
+  gl.Enable(GL_RASTERIZER_DISCARD);
+  gl.BindVertexArray(gpu.vao);
+  gl.BeginTransformFeedback(GL_POINTS);
+  gl.DrawArrays(GL_POINTS, 0, static_cast<GLsizei>(count));
+  gl.EndTransformFeedback();
+  gl.Disable(GL_RASTERIZER_DISCARD);
+  gl.BindVertexArray(0);
+
+  std::vector<glm::vec3> captured(2 * count);
+  gl.GetBufferSubData(GL_TRANSFORM_FEEDBACK_BUFFER, 0, static_cast<GLsizeiptr>(count * stride),
+                      captured.data());
+  const GLenum error = gl.GetError();
+
+  gl.BindBufferBase(GL_TRANSFORM_FEEDBACK_BUFFER, 0, 0);
+  gl.BindBuffer(GL_TRANSFORM_FEEDBACK_BUFFER, 0);
+  gl.DeleteBuffers(1, &feedback);
+  gl.BindTexture(GL_TEXTURE_BUFFER, 0);
+  gl.UseProgram(0);
+  release_palette(gl, gpu_palette);
+  release_primitive(gl, gpu);
+  gl.DeleteProgram(program);
+  if (error != GL_NO_ERROR) return "GL error " + std::to_string(error) + " during transform feedback";
+
+  out.resize(count);
+  if (normals != nullptr) normals->resize(count);
+  for (size_t i = 0; i < count; ++i) {
+    out[i] = captured[2 * i];
+    if (normals != nullptr) (*normals)[i] = captured[2 * i + 1];
+  }
+  return "";
+}
+
+}  // namespace glskin::gpu

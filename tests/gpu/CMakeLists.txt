@@ -1,0 +1,23 @@
+# GPU tests: a shader lint (glslangValidator) and real renders on a headless context.
+find_program(GLSLANG_VALIDATOR glslangValidator)
+
+add_executable(test_gpu_shader_lint test_gpu_shader_lint.cpp)
+target_link_libraries(test_gpu_shader_lint PRIVATE GTest::gtest_main)
+target_compile_definitions(test_gpu_shader_lint PRIVATE
+  GLSKIN_SHADER_DIR="${CMAKE_SOURCE_DIR}/shaders"
+  GLSKIN_GLSLANG_VALIDATOR="${GLSLANG_VALIDATOR}"
+  GLSKIN_LINT_SCRATCH="${CMAKE_CURRENT_BINARY_DIR}/lint_scratch")
+gtest_discover_tests(test_gpu_shader_lint DISCOVERY_TIMEOUT 60)
+
+add_executable(test_gpu_camera test_gpu_camera.cpp)
+target_link_libraries(test_gpu_camera PRIVATE glskin_gpu GTest::gtest_main)
+gtest_discover_tests(test_gpu_camera DISCOVERY_TIMEOUT 60)
+
+add_executable(test_gpu_render test_gpu_render.cpp)
+target_link_libraries(test_gpu_render PRIVATE glskin_gpu glskin_context GTest::gtest_main PkgConfig::STB)
+target_compile_definitions(test_gpu_render PRIVATE GLSKIN_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}")
+gtest_discover_tests(test_gpu_render DISCOVERY_TIMEOUT 60)
+
+add_executable(test_gpu_skin_capture test_gpu_skin_capture.cpp)
+target_link_libraries(test_gpu_skin_capture PRIVATE glskin_gpu glskin_context GTest::gtest_main)
+gtest_discover_tests(test_gpu_skin_capture DISCOVERY_TIMEOUT 60)

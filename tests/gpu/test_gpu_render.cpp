@@ -1,0 +1,300 @@
+// Real renders of hand-built assets, checked pixel by pixel against values computed here: the
+// background, the exact sRGB of ambient + diffuse times the base colour, silhouettes from the
+// projection, culling (also under mirroring), skinning from a palette, texture sampling, overlays.
+#include <stb_image_write.h>
+
+#include <glm/gtc/matrix_transform.hpp>
+
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "gpu/debug_lines.hpp"
+#include "gpu/renderer.hpp"
+#include "gpu_test_util.hpp"
+
+namespace glskin::gpu {
+namespace {
+
+using test::pixel;
+using test::Rgba;
+using test::srgb_byte;
+
+constexpr int kSize = 64;
+constexpr uint32_t kBackground = 0x204060;
+const Rgba kBackgroundRgba{0x20, 0x40, 0x60, 255};
+constexpr float kAmbient = 0.2f;
+constexpr float kLight = 0.6f;
+
+Camera front_camera() {
+  Camera camera;
+  camera.eye = {0, 0, 3};
+  camera.target = {0, 0, 0};
+  camera.fov_y_degrees = 45.0f;
+  camera.z_near = 0.1f;
+  camera.z_far = 10.0f;
+  return camera;
+}
+
+RenderOptions options() {
+  RenderOptions o;
+  o.width = kSize;
+  o.height = kSize;
+  o.background = kBackground;
+  o.light_direction = {0, 0, -1};  // travelling into the screen: a +Z face gets diffuse 1
+  o.light_color = glm::vec3(kLight);
+  o.ambient_color = glm::vec3(kAmbient);
+  return o;
+}
+
+// Pixel coordinate (from the left or the top) of world x (or y) on the z = 0 plane seen by
+// front_camera(): ndc = x / (3 tan(22.5 degrees)), pixel = 32 (1 + ndc).
+double pixel_edge(double world) {
+  return 0.5 * kSize * (1.0 + world / (3.0 * std::tan(glm::radians(22.5))));
+}
+
+scene::Material material(glm::vec4 factor) {
+  scene::Material m;
+  m.base_color_factor = factor;
+  return m;
+}
+
+// The dark blue channel (0.016 after lighting) is where the exact sRGB curve and a 2.2 power differ most.
+const glm::vec4 kBase{0.8f, 0.4f, 0.02f, 1.0f};
+
+Rgba lit(glm::vec3 base, float diffuse = 1.0f) {
+  const glm::vec3 c = base * (kAmbient + diffuse * kLight);
+  return {srgb_byte(c.r), srgb_byte(c.g), srgb_byte(c.b), 255};
+}
+
+// The GPU's pow differs from the double one by an ulp or so: one 8-bit step either way.
+::testing::AssertionResult near(Rgba got, Rgba want) {
+  if (std::abs(got.r - want.r) <= 1 && std::abs(got.g - want.g) <= 1 && std::abs(got.b - want.b) <= 1 &&
+      got.a == want.a) {
+    return ::testing::AssertionSuccess();
+  }
+  return ::testing::AssertionFailure()
+         << "got (" << got.r << ", " << got.g << ", " << got.b << ", " << got.a << "), want (" << want.r
+         << ", " << want.g << ", " << want.b << ", " << want.a << ")";
+}
+
+::testing::AssertionResult exact(Rgba got, Rgba want) {
+  if (got.r == want.r && got.g == want.g && got.b == want.b && got.a == want.a)
+    return ::testing::AssertionSuccess();
+  return near(got, {-9, -9, -9, -9});
+}
+
+class Render : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    ASSERT_EQ(test::gpu().error, "");
+    ASSERT_NE(test::gpu().context, nullptr);
+  }
+  const GlApi& gl() { return test::gpu().gl; }
+
+  // Uploads, draws with `pose` and reads back.
+  std::vector<uint8_t> render(const scene::Asset& asset, const anim::Pose& pose, RenderOptions o = options(),
+                              const Camera& camera = front_camera()) {
+    Renderer renderer(gl());
+    EXPECT_EQ(renderer.upload(asset), "");
+    EXPECT_EQ(renderer.draw(asset, 0, pose, camera, o), "");
+    std::vector<uint8_t> image;
+    renderer.framebuffer().read_rgba(image);
+    EXPECT_EQ(gl().GetError(), static_cast<GLenum>(GL_NO_ERROR));
+    return image;
+  }
+};
+
+TEST_F(Render, LoadsTheGlApiOnARealContext) {
+  const GlApi& api = gl();
+  EXPECT_GE(api.major_version * 10 + api.minor_version, 33);
+  EXPECT_NE(api.Clear, nullptr);
+  EXPECT_NE(api.EndTransformFeedback, nullptr);
+  GlApi other;
+  EXPECT_NE(load_gl_api(other, nullptr), "");
+  const std::string too_new =
+      load_gl_api(other, reinterpret_cast<ProcLoader>(test::gpu().context->proc_loader()), 99, 0);
+  EXPECT_NE(too_new.find("99.0"), std::string::npos) << too_new;
+}
+
+TEST_F(Render, QuadHasBackgroundLitColourAndSilhouette) {
+  const scene::Asset asset = test::single_node_asset(test::quad(), material(kBase));
+  const std::vector<uint8_t> image = render(asset, test::pose_with_world(asset, glm::mat4(1.0f)));
+  ASSERT_EQ(image.size(), static_cast<size_t>(kSize * kSize * 4));
+
+  const double low = pixel_edge(-0.5), high = pixel_edge(0.5);  // 19.12 and 44.88
+  const Rgba want = lit(kBase);
+  int covered = 0, empty = 0;
+  for (int y = 0; y < kSize; ++y) {
+    for (int x = 0; x < kSize; ++x) {
+      const bool inside = x >= std::ceil(low) && x + 1 <= std::floor(high) && y >= std::ceil(low) &&
+                          y + 1 <= std::floor(high);
+      const bool outside = x + 1 <= std::floor(low) || x >= std::ceil(high) || y + 1 <= std::floor(low) ||
+                           y >= std::ceil(high);
+      if (inside) {
+        ASSERT_TRUE(near(pixel(image, kSize, x, y), want)) << x << ", " << y;
+        ++covered;
+      } else if (outside) {
+        ASSERT_TRUE(exact(pixel(image, kSize, x, y), kBackgroundRgba)) << x << ", " << y;
+        ++empty;
+      }
+    }
+  }
+  EXPECT_EQ(covered, 24 * 24);
+  EXPECT_EQ(empty, kSize * kSize - 26 * 26);
+}
+
+TEST_F(Render, BackFaceIsCulledUnlessDoubleSided) {
+  scene::Asset asset = test::single_node_asset(test::quad(), material(kBase));
+  const glm::mat4 turned = glm::rotate(glm::mat4(1.0f), glm::radians(180.0f), glm::vec3(0, 1, 0));
+  const std::vector<uint8_t> culled = render(asset, test::pose_with_world(asset, turned));
+  EXPECT_TRUE(exact(pixel(culled, kSize, 32, 32), kBackgroundRgba));
+
+  // Double-sided: the back face is lit with its own normal, which faces the camera and the light.
+  asset.materials[0].double_sided = true;
+  const std::vector<uint8_t> shown = render(asset, test::pose_with_world(asset, turned));
+  EXPECT_TRUE(near(pixel(shown, kSize, 32, 32), lit(kBase)));
+}
+
+TEST_F(Render, MirroredWorldMatrixStaysVisibleWithCulling) {
+  const scene::Asset asset = test::single_node_asset(test::quad(), material(kBase));
+  const glm::mat4 mirror = glm::scale(glm::mat4(1.0f), glm::vec3(-1, 1, 1));
+  RenderOptions o = options();
+  ASSERT_TRUE(o.cull_back_faces);
+  const std::vector<uint8_t> image = render(asset, test::pose_with_world(asset, mirror), o);
+  // det < 0 reversed the winding; the normal (0, 0, 1) stays (inverse transpose), so still diffuse 1.
+  EXPECT_TRUE(near(pixel(image, kSize, 32, 32), lit(kBase)));
+}
+
+// A skinned quad: every vertex takes half of joint 0 (identity) and half of joint 1 (x + 1), so the
+// blend moves it by +0.5 in x; the mesh node's own transform (x + 100) must be ignored.
+scene::Asset skinned_quad() {
+  scene::Primitive p = test::quad();
+  p.joints0.assign(4, glm::u16vec4(0, 1, 0, 0));
+  p.weights0.assign(4, glm::vec4(0.5f, 0.5f, 0.0f, 0.0f));
+  scene::Asset asset = test::single_node_asset(p, material(kBase));
+  asset.nodes[0].skin = 0;
+  scene::Node joint;
+  asset.nodes.push_back(joint);
+  asset.nodes.push_back(joint);
+  asset.nodes[0].children = {1, 2};
+  scene::Skin skin;
+  skin.joints = {1, 2};
+  skin.inverse_bind_matrices = {glm::mat4(1.0f), glm::mat4(1.0f)};
+  asset.skins.push_back(skin);
+  EXPECT_EQ(scene::compute_hierarchy(asset), "");
+  return asset;
+}
+
+TEST_F(Render, SkinnedQuadFollowsThePaletteNotTheMeshNode) {
+  const scene::Asset asset = skinned_quad();
+  anim::Pose pose = test::pose_with_world(asset, glm::translate(glm::mat4(1.0f), glm::vec3(100, 0, 0)));
+  pose.palettes[0] = {glm::mat4(1.0f), glm::translate(glm::mat4(1.0f), glm::vec3(1, 0, 0))};
+  const std::vector<uint8_t> image = render(asset, pose);
+  const double low = pixel_edge(0.0), high = pixel_edge(1.0);  // 32 and 57.75
+  const int row = 32;
+  for (int x = 0; x < kSize; ++x) {
+    if (x >= std::ceil(low) && x + 1 <= std::floor(high)) {
+      EXPECT_TRUE(near(pixel(image, kSize, x, row), lit(kBase))) << x;
+    } else if (x + 1 <= std::floor(low) || x >= std::ceil(high)) {
+      EXPECT_TRUE(exact(pixel(image, kSize, x, row), kBackgroundRgba)) << x;
+    }
+  }
+}
+
+TEST_F(Render, PaletteMirrorStaysVisibleWithCulling) {
+  const scene::Asset asset = skinned_quad();
+  anim::Pose pose = test::pose_with_world(asset, glm::mat4(1.0f));
+  const glm::mat4 mirror = glm::scale(glm::mat4(1.0f), glm::vec3(-1, 1, 1));
+  pose.palettes[0] = {mirror, mirror};
+  const std::vector<uint8_t> image = render(asset, pose);
+  EXPECT_TRUE(near(pixel(image, kSize, 32, 32), lit(kBase)));
+}
+
+TEST_F(Render, SamplesA2x2SrgbTextureInLinearSpace) {
+  scene::Asset asset = test::single_node_asset(test::quad(), material(glm::vec4(1.0f)));
+  // Rows top to bottom: (red-ish, green-ish) over (blue-ish, grey).
+  const uint8_t texels[4][4] = {
+      {200, 30, 90, 255}, {20, 180, 60, 255}, {40, 70, 230, 255}, {128, 128, 128, 255}};
+  scene::Image image;
+  image.width = 2;
+  image.height = 2;
+  image.rgba.resize(16);
+  for (size_t i = 0; i < 16; ++i) image.rgba[i] = texels[i / 4][i % 4];
+  asset.images.push_back(image);
+  scene::Texture texture;
+  texture.image = 0;
+  texture.mag_linear = false;
+  texture.min_linear = false;
+  texture.mipmaps = false;
+  texture.wrap_s = texture.wrap_t = scene::Wrap::ClampToEdge;
+  asset.textures.push_back(texture);
+  asset.materials[0].base_color_texture = 0;
+
+  const std::vector<uint8_t> out = render(asset, test::pose_with_world(asset, glm::mat4(1.0f)));
+  // Quad pixels 20..43: quadrant (left, top) = 20..31, (right, bottom) = 32..43; v = 0 is the top.
+  const int probe[4][2] = {{25, 25}, {38, 25}, {25, 38}, {38, 38}};
+  for (int i = 0; i < 4; ++i) {
+    // decode sRGB, light in linear space (x 0.8), encode: not simply 0.8 x the byte.
+    const glm::vec3 linear(test::srgb_decode(texels[i][0]), test::srgb_decode(texels[i][1]),
+                           test::srgb_decode(texels[i][2]));
+    EXPECT_TRUE(near(pixel(out, kSize, probe[i][0], probe[i][1]), lit(linear))) << "texel " << i;
+  }
+}
+
+TEST_F(Render, DebugPointsDrawOnTopOrBehindByDepth) {
+  const scene::Asset asset = test::single_node_asset(test::quad(), material(kBase));
+  const anim::Pose pose = test::pose_with_world(asset, glm::mat4(1.0f));
+  Renderer renderer(gl());
+  ASSERT_EQ(renderer.upload(asset), "");
+  const Camera camera = front_camera();
+  const glm::mat4 view_projection = camera.projection(1.0f) * camera.view();
+  DebugLines lines(gl());
+  const glm::vec3 yellow(1.0f, 1.0f, 0.0f);
+  // Pixel (31, 20)'s centre row, y_ndc = 1 - 20.5 / 32, at z = -1 (4 from the eye): behind the quad.
+  const float y = static_cast<float>((1.0 - 20.5 / 32.0) * 4.0 * std::tan(glm::radians(22.5)));
+  lines.add_point({0.0f, y, -1.0f}, yellow);
+  std::vector<uint8_t> image;
+  for (bool on_top : {false, true}) {
+    ASSERT_EQ(renderer.draw(asset, 0, pose, camera, options()), "");
+    ASSERT_EQ(lines.draw(view_projection, on_top, 6.0f), "");
+    renderer.framebuffer().read_rgba(image);
+    EXPECT_TRUE(on_top ? exact(pixel(image, kSize, 31, 20), {255, 255, 0, 255})
+                       : near(pixel(image, kSize, 31, 20), lit(kBase)))
+        << "on_top " << on_top;
+  }
+  // The point is 6 px wide around x = 32: pixel 27 is quad, not point.
+  EXPECT_TRUE(near(pixel(image, kSize, 27, 20), lit(kBase)));
+  EXPECT_EQ(gl().GetError(), static_cast<GLenum>(GL_NO_ERROR));
+}
+
+TEST_F(Render, BadInputIsAnError) {
+  Renderer renderer(gl());
+  const scene::Asset good = test::single_node_asset(test::quad(), material(kBase));
+  EXPECT_EQ(renderer.draw(good, 0, test::pose_with_world(good, glm::mat4(1.0f)), front_camera(), options()),
+            "draw before upload");
+
+  scene::Primitive bad_index = test::quad();
+  bad_index.indices[4] = 9;
+  const std::string index_error = renderer.upload(test::single_node_asset(bad_index, material(kBase)));
+  EXPECT_NE(index_error.find("/meshes/0/primitives/0: index 4 is 9"), std::string::npos) << index_error;
+
+  scene::Primitive bad_normals = test::quad();
+  bad_normals.normals.pop_back();
+  const std::string normal_error = renderer.upload(test::single_node_asset(bad_normals, material(kBase)));
+  EXPECT_NE(normal_error.find("NORMAL has 3"), std::string::npos) << normal_error;
+
+  ASSERT_EQ(renderer.upload(good), "");
+  RenderOptions zero = options();
+  zero.width = 0;
+  EXPECT_NE(renderer.draw(good, 0, test::pose_with_world(good, glm::mat4(1.0f)), front_camera(), zero), "");
+  // An out-of-range scene draws only the background.
+  ASSERT_EQ(renderer.draw(good, 5, test::pose_with_world(good, glm::mat4(1.0f)), front_camera(), options()),
+            "");
+  std::vector<uint8_t> image;
+  renderer.framebuffer().read_rgba(image);
+  EXPECT_TRUE(exact(pixel(image, kSize, 32, 32), kBackgroundRgba));
+}
+
+}  // namespace
+}  // namespace glskin::gpu
