@@ -1,1 +1,17 @@
-
+# The glskin command: thin subcommands over the libraries.
+add_executable(glskin
+  main.cpp
+  common.cpp
+  cli.cpp
+  model_options.cpp
+  output_pattern.cpp
+  camera_option.cpp
+  headless.cpp
+  json_writer.cpp
+  cmd_info.cpp
+  cmd_render.cpp
+  cmd_pose.cpp
+  cmd_compare.cpp
+)
+target_compile_definitions(glskin PRIVATE GLSKIN_VERSION="${PROJECT_VERSION}")
+target_link_libraries(glskin PRIVATE glskin_gltf glskin_anim glskin_skin glskin_gpu glskin_context glskin_image)

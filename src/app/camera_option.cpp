@@ -1,0 +1,44 @@
+#include "app/camera_option.hpp"
+
+#include "app/cli.hpp"
+#include "skin/bounds.hpp"
+
+#include <glm/glm.hpp>
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+namespace glskin::app {
+
+std::string camera_from_option(const std::string& text, const scene::Asset& asset, int scene, int animation,
+                               float aspect, gpu::Camera& camera) {
+  glm::vec3 lo(0.0f), hi(0.0f);
+  if (!skin::animated_bounds(asset, scene, animation, 64, lo, hi)) lo = hi = glm::vec3(0.0f);
+  if (text.empty() || text == "auto") {
+    camera = gpu::frame_bounds(lo, hi, aspect);
+    return {};
+  }
+  std::vector<float> v;
+  if (!parse_float_list(text, v) || v.size() != 7)
+    return "--camera " + text + ": expected 'auto' or seven numbers EX,EY,EZ,TX,TY,TZ,FOVY";
+  const glm::vec3 eye(v[0], v[1], v[2]), target(v[3], v[4], v[5]);
+  const float distance = glm::length(target - eye);
+  if (!(distance > 0.0f)) return "--camera " + text + ": the eye and the target are the same point";
+  if (!(v[6] > 0.0f && v[6] < 180.0f)) return "--camera " + text + ": the field of view must be in (0, 180) degrees";
+  const glm::vec3 forward = (target - eye) / distance;
+  if (std::fabs(forward.y) > 0.9999f) return "--camera " + text + ": looking straight up or down (+Y is up)";
+  camera.eye = eye;
+  camera.target = target;
+  camera.up = glm::vec3(0.0f, 1.0f, 0.0f);
+  camera.fov_y_degrees = v[6];
+  // Near and far hug the animation's bounding sphere as seen from this eye (with a margin), so depth
+  // precision goes where the model is; an eye inside the sphere gets near = far / 1000.
+  const glm::vec3 centre = 0.5f * (lo + hi);
+  const float radius = std::max(0.5f * glm::length(hi - lo), 1e-3f) * 1.25f;
+  const float to_centre = glm::length(centre - eye);
+  camera.z_far = to_centre + radius;
+  camera.z_near = std::max(camera.z_far / 1000.0f, to_centre - radius);
+  return {};
+}
+
+}  // namespace glskin::app

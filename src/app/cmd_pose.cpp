@@ -1,0 +1,163 @@
+// glskin pose: the CPU evaluation as JSON (world matrices, skinned positions), so an independent
+// implementation can be compared with glskin on the same file and times.
+#include "anim/evaluator.hpp"
+#include "app/cli.hpp"
+#include "app/commands.hpp"
+#include "app/json_writer.hpp"
+#include "app/model_options.hpp"
+#include "scene/hierarchy.hpp"
+#include "skin/lbs.hpp"
+
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace glskin::app {
+namespace {
+
+const CommandSpec kSpec = {
+    "pose",
+    "MODEL [options]",
+    "Evaluates a model's animation on the CPU at the given times and prints JSON:\n"
+    "  {\"animation\": {\"index\", \"name\", \"duration\"} | null,\n"
+    "   \"frames\": [{\"time\", \"nodes\": [16 numbers, column-major world matrix | null per node],\n"
+    "               \"meshes\": [{\"node\", \"mesh\", \"primitive\", \"skin\", \"positions\": [x0, y0, z0, ...]}]}]}\n"
+    "`positions` are the world-space skinned positions of each primitive of a skinned node (linear blend\n"
+    "skinning, morph targets first); nodes outside the scene are null.",
+    {
+        {"animation", "INDEX|NAME", "animation to evaluate, or 'none' for the rest pose (default 0)"},
+        {"times", "T0,T1,...", "times in seconds (default 0); clamped to the clip's keys"},
+        {"scene", "N", "scene (default: the file's default scene)"},
+        {"normals", "", "also write skinned world-space normals (\"normals\")"},
+        {"output", "FILE", "write the JSON to FILE instead of standard output"},
+        {"overwrite", "", "replace FILE when it exists"},
+    },
+    1,
+    1};
+
+void write_vec3s(JsonWriter& json, const std::vector<glm::vec3>& v) {
+  json.begin_array();
+  for (const glm::vec3& p : v) {
+    json.value(p.x);
+    json.value(p.y);
+    json.value(p.z);
+  }
+  json.end_array();
+}
+
+}  // namespace
+
+int run_pose(const Args& args) {
+  ParsedArgs opt;
+  if (std::string e = parse_args(kSpec, args, opt); !e.empty()) return fail_usage("pose", e);
+  if (opt.help_requested()) {
+    std::printf("%s", help_text(kSpec).c_str());
+    return 0;
+  }
+  std::vector<float> times = {0.0f};
+  if (auto t = opt.value("times"); t && !parse_float_list(*t, times))
+    return fail_usage("pose", "--times " + *t + ": expected comma-separated seconds, e.g. 0,0.5,1");
+  const std::string output = opt.value_or("output", "");
+  if (!output.empty() && !opt.has("overwrite") && std::filesystem::exists(output))
+    return fail_usage("pose", output + " exists (use --overwrite to replace it)");
+
+  const std::string path = opt.positional()[0];
+  scene::Asset asset;
+  if (std::string e = load_model(path, asset, /*quiet=*/false); !e.empty()) return fail_usage("pose", e);
+  int animation = -1, scene = 0;
+  if (std::string e = select_animation(asset, opt.value_or("animation", ""), animation); !e.empty())
+    return fail_usage("pose", e);
+  if (std::string e = select_scene(asset, opt.value_or("scene", ""), scene); !e.empty())
+    return fail_usage("pose", path + ": " + e);
+
+  std::FILE* out = stdout;
+  std::unique_ptr<std::FILE, int (*)(std::FILE*)> file(nullptr, std::fclose);
+  if (!output.empty()) {
+    file.reset(std::fopen(output.c_str(), "wb"));
+    if (!file) return fail_usage("pose", "cannot write " + output);
+    out = file.get();
+  }
+
+  const std::vector<int> in_scene = scene::scene_nodes(asset, scene);
+  std::vector<char> shown(asset.nodes.size(), 0);
+  for (int n : in_scene) shown[n] = 1;
+
+  anim::Evaluator evaluator(asset);
+  std::vector<glm::vec3> positions, normals;
+  const bool with_normals = opt.has("normals");
+  JsonWriter json(out);
+  json.begin_object();
+  json.key("animation");
+  if (animation < 0) {
+    json.null();
+  } else {
+    const scene::Animation& a = asset.animations[animation];
+    json.begin_object();
+    json.key("index");
+    json.value(animation);
+    json.key("name");
+    json.value(a.name);
+    json.key("duration");
+    json.value(a.duration);
+    json.end_object();
+  }
+  json.key("frames");
+  json.begin_array();
+  for (float t : times) {
+    const anim::Pose& pose = evaluator.evaluate(animation, t);
+    json.begin_object();
+    json.key("time");
+    json.value(t);
+    json.key("nodes");
+    json.begin_array();
+    for (size_t n = 0; n < asset.nodes.size(); ++n) {
+      if (!shown[n]) {
+        json.null();
+        continue;
+      }
+      json.begin_array();
+      const float* m = &pose.world[n][0][0];
+      for (int i = 0; i < 16; ++i) json.value(m[i]);
+      json.end_array();
+    }
+    json.end_array();
+    json.key("meshes");
+    json.begin_array();
+    for (int n : in_scene) {
+      const scene::Node& node = asset.nodes[n];
+      if (node.mesh < 0 || node.skin < 0) continue;
+      const auto& primitives = asset.meshes[node.mesh].primitives;
+      for (size_t p = 0; p < primitives.size(); ++p) {
+        skin::skin_primitive(primitives[p], pose.palettes[node.skin], pose.morph_weights[n], positions,
+                             with_normals ? &normals : nullptr);
+        json.begin_object();
+        json.key("node");
+        json.value(n);
+        json.key("mesh");
+        json.value(node.mesh);
+        json.key("primitive");
+        json.value(static_cast<int>(p));
+        json.key("skin");
+        json.value(node.skin);
+        json.key("positions");
+        write_vec3s(json, positions);
+        if (with_normals) {
+          json.key("normals");
+          write_vec3s(json, normals);
+        }
+        json.end_object();
+      }
+    }
+    json.end_array();
+    json.end_object();
+  }
+  json.end_array();
+  json.end_object();
+  std::fputc('\n', out);
+  if (std::ferror(out)) return fail_usage("pose", "error writing " + (output.empty() ? "standard output" : output));
+  return 0;
+}
+
+}  // namespace glskin::app

@@ -1,0 +1,177 @@
+// glskin render: animation frames headless to PNG, plus a contact sheet of them.
+#include "anim/evaluator.hpp"
+#include "app/camera_option.hpp"
+#include "app/cli.hpp"
+#include "app/commands.hpp"
+#include "app/headless.hpp"
+#include "app/model_options.hpp"
+#include "app/output_pattern.hpp"
+#include "image/layout.hpp"
+#include "image/png_io.hpp"
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace glskin::app {
+namespace {
+
+const CommandSpec kSpec = {
+    "render",
+    "MODEL [options]",
+    "Renders a glTF model's animation headless (EGL or OSMesa, no display needed) into PNG frames and a\n"
+    "contact sheet of them. Skinning runs in the vertex shader.",
+    {
+        {"animation", "INDEX|NAME", "animation to play (default 0; 'none' = rest pose)"},
+        {"scene", "N", "scene to show (default: the file's default scene)"},
+        {"time", "T", "render one frame at T seconds"},
+        {"frames", "N", "render N frames, 1/fps apart, looping the clip (default: one loop)"},
+        {"fps", "F", "frames per second of the clip's time (default 30)"},
+        {"size", "WxH", "image size in pixels (default 512x512)"},
+        {"backend", "B", "auto | egl | osmesa (default auto: EGL, else OSMesa)"},
+        {"camera", "C", "auto (frame the whole animation) or EX,EY,EZ,TX,TY,TZ,FOVY: eye, target, vertical "
+                        "field of view in degrees, +Y up"},
+        {"background", "RRGGBB", "background colour, sRGB hex (default 30343c)"},
+        {"output", "PATTERN", "output files with a frame number, e.g. out/walk_%04d.png (default "
+                              "<output-dir>/<model>_%04d.png)"},
+        {"output-dir", "DIR", "folder for the default output pattern (default out)"},
+        {"no-contact-sheet", "", "do not write the contact sheet (<pattern>_sheet.png)"},
+        {"overwrite", "", "replace output files that exist (default: refuse and exit 2)"},
+        {"quiet", "", "print nothing but errors"},
+    },
+    1,
+    1};
+
+// At most this many frames go on the contact sheet, evenly spread over the rendered ones.
+constexpr int kMaxSheetFrames = 48;
+constexpr int kSheetCell = 256;
+
+void print_progress(int done, int total) {
+  constexpr int kWidth = 30;
+  const int filled = done * kWidth / total;
+  std::fprintf(stderr, "\rrendering [%s%s] %d/%d", std::string(filled, '#').c_str(),
+               std::string(kWidth - filled, '.').c_str(), done, total);
+  if (done == total) std::fprintf(stderr, "\n");
+  std::fflush(stderr);
+}
+
+}  // namespace
+
+int run_render(const Args& args) {
+  ParsedArgs opt;
+  if (std::string e = parse_args(kSpec, args, opt); !e.empty()) return fail_usage("render", e);
+  if (opt.help_requested()) {
+    std::printf("%s", help_text(kSpec).c_str());
+    return 0;
+  }
+  const std::string model = opt.positional()[0];
+  const bool quiet = opt.has("quiet");
+
+  int width = 512, height = 512;
+  if (auto s = opt.value("size"); s && !parse_size(*s, width, height))
+    return fail_usage("render", "--size " + *s + ": expected WxH, e.g. 512x512 (1 to 16384 each)");
+  context::Backend backend = context::Backend::Auto;
+  if (auto b = opt.value("backend"); b && !context::parse_backend(*b, backend))
+    return fail_usage("render", "--backend " + *b + ": expected auto, egl or osmesa");
+  gpu::RenderOptions render_options;
+  render_options.width = width;
+  render_options.height = height;
+  if (auto c = opt.value("background"); c && !parse_rgb_hex(*c, render_options.background))
+    return fail_usage("render", "--background " + *c + ": expected a hex colour RRGGBB");
+
+  OutputPattern pattern;
+  const std::string pattern_text =
+      opt.value_or("output", (std::filesystem::path(opt.value_or("output-dir", "out")) / (model_stem(model) + "_%04d.png")).string());
+  if (std::string e = pattern.parse(pattern_text); !e.empty()) return fail_usage("render", e);
+
+  scene::Asset asset;
+  if (std::string e = load_model(model, asset, quiet); !e.empty()) return fail_usage("render", e);
+  int animation = -1, scene = 0;
+  if (std::string e = select_animation(asset, opt.value_or("animation", ""), animation); !e.empty())
+    return fail_usage("render", e);
+  if (std::string e = select_scene(asset, opt.value_or("scene", ""), scene); !e.empty())
+    return fail_usage("render", model + ": " + e);
+  std::vector<float> times;
+  if (std::string e = frame_times(asset, animation, opt.value_or("time", ""), opt.value_or("frames", ""),
+                                  opt.value_or("fps", ""), times);
+      !e.empty())
+    return fail_usage("render", e);
+  const int frames = static_cast<int>(times.size());
+  if (frames > 1 && !pattern.has_number())
+    return fail_usage("render", "--output " + pattern_text + ": rendering " + std::to_string(frames) +
+                                    " frames needs a frame number in the pattern, e.g. %04d");
+  const bool write_sheet = frames > 1 && !opt.has("no-contact-sheet");
+
+  // Refuse before rendering anything, so a run never leaves half the frames replaced.
+  if (!opt.has("overwrite")) {
+    for (int i = 0; i < frames; ++i)
+      if (std::filesystem::exists(pattern.frame(i)))
+        return fail_usage("render", pattern.frame(i) + " exists (use --overwrite to replace it)");
+    if (write_sheet && std::filesystem::exists(pattern.sheet()))
+      return fail_usage("render", pattern.sheet() + " exists (use --overwrite to replace it)");
+  }
+
+  gpu::Camera camera;
+  if (std::string e = camera_from_option(opt.value_or("camera", "auto"), asset, scene, animation,
+                                         static_cast<float>(width) / height, camera);
+      !e.empty())
+    return fail_usage("render", e);
+
+  HeadlessSession session;
+  if (std::string e = session.open(backend); !e.empty()) return fail_usage("render", e);
+  if (!quiet)
+    std::fprintf(stderr, "backend: %s (%s)\n", session.backend_name().c_str(), session.gl_renderer().c_str());
+  if (std::string e = session.renderer().upload(asset); !e.empty()) return fail_usage("render", model + ": " + e);
+
+  const std::filesystem::path folder = std::filesystem::path(pattern.frame(0)).parent_path();
+  std::error_code ec;
+  if (!folder.empty()) std::filesystem::create_directories(folder, ec);
+
+  anim::Evaluator evaluator(asset);
+  image::Image frame;
+  std::vector<image::Image> sheet_frames;
+  const int sheet_step = std::max(1, (frames + kMaxSheetFrames - 1) / kMaxSheetFrames);
+  const bool progress = !quiet && frames > 1 && isatty(fileno(stderr));
+  using Clock = std::chrono::steady_clock;
+  Clock::duration render_time{}, write_time{};
+
+  for (int i = 0; i < frames; ++i) {
+    const auto t0 = Clock::now();
+    const anim::Pose& pose = evaluator.evaluate(animation, times[i]);
+    if (std::string e = session.renderer().draw(asset, scene, pose, camera, render_options); !e.empty())
+      return fail_usage("render", e);
+    session.read_frame(frame);
+    const auto t1 = Clock::now();
+    if (std::string e = image::write_png(pattern.frame(i), frame); !e.empty()) return fail_usage("render", e);
+    if (write_sheet && i % sheet_step == 0) {
+      const float scale = std::min(1.0f, std::min(float(kSheetCell) / width, float(kSheetCell) / height));
+      sheet_frames.push_back(image::resize_box(frame, std::max(1, int(width * scale)), std::max(1, int(height * scale))));
+    }
+    render_time += t1 - t0;
+    write_time += Clock::now() - t1;
+    if (progress) print_progress(i + 1, frames);
+  }
+
+  if (write_sheet) {
+    const image::Image sheet = image::contact_sheet(sheet_frames, kSheetCell, kSheetCell, 0, 0x202226ff);
+    if (std::string e = image::write_png(pattern.sheet(), sheet); !e.empty()) return fail_usage("render", e);
+  }
+  if (!quiet) {
+    const double render_s = std::chrono::duration<double>(render_time).count();
+    const double write_s = std::chrono::duration<double>(write_time).count();
+    std::printf("wrote %d frame%s: %s%s%s\n", frames, frames == 1 ? "" : "s", pattern.frame(0).c_str(),
+                frames > 1 ? " .. " : "", frames > 1 ? pattern.frame(frames - 1).c_str() : "");
+    if (write_sheet) std::printf("contact sheet: %s\n", pattern.sheet().c_str());
+    std::printf("%dx%d on %s: %.1f frames/s rendering (evaluate, draw, read back), %.1f ms/frame writing PNG\n",
+                width, height, session.backend_name().c_str(), frames / std::max(render_s, 1e-9),
+                1000.0 * write_s / frames);
+  }
+  return 0;
+}
+
+}  // namespace glskin::app

@@ -1,0 +1,20 @@
+// The glskin subcommands. Each takes its arguments (after the subcommand name) and returns the exit
+// code: 0 success, 1 a comparison failed, 2 bad usage or bad input (after a one-line message).
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace glskin::app {
+
+using Args = std::vector<std::string>;
+
+int run_info(const Args& args);
+int run_render(const Args& args);
+int run_pose(const Args& args);
+int run_compare(const Args& args);
+
+// Prints "glskin <command>: <message>" on stderr and returns 2.
+int fail_usage(const std::string& command, const std::string& message);
+
+}  // namespace glskin::app

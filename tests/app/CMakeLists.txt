@@ -1,0 +1,111 @@
+# End-to-end tests of the glskin command: the bundled asset, error handling, golden images, CPU vs GPU.
+set(GLSKIN_BIN $<TARGET_FILE:glskin>)
+set(EXPECT_FAILURE ${CMAKE_CURRENT_SOURCE_DIR}/expect_failure.sh)
+set(BAD_DIR ${CMAKE_CURRENT_BINARY_DIR}/bad_inputs)
+
+# The committed default asset is exactly what its generator makes.
+add_test(NAME app_asset_is_generated
+  COMMAND ${CMAKE_COMMAND} -DGENERATOR=$<TARGET_FILE:glskin_make_tentacle>
+          -DEXPECTED=${CMAKE_SOURCE_DIR}/assets/tentacle.gltf -DOUT=${CMAKE_CURRENT_BINARY_DIR}/tentacle.gltf
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/check_generated.cmake)
+
+# The Khronos glTF validator reports no errors on it (installed by scripts/install-deps).
+find_program(NODE_EXECUTABLE node)
+if(NODE_EXECUTABLE)
+  add_test(NAME app_asset_passes_gltf_validator
+    COMMAND ${CMAKE_COMMAND} -E env NODE_PATH=${CMAKE_SOURCE_DIR}/.cache/gltf-validator/node_modules
+            ${NODE_EXECUTABLE} ${CMAKE_SOURCE_DIR}/tools/validate_gltf.js ${CMAKE_SOURCE_DIR}/assets/tentacle.gltf)
+endif()
+
+# Bad usage and bad input: exit 2, one line on stderr that names the problem, no crash.
+file(MAKE_DIRECTORY ${BAD_DIR})
+file(WRITE ${BAD_DIR}/not_json.gltf "this is not JSON {")
+file(WRITE ${BAD_DIR}/truncated.glb "glTF")
+file(WRITE ${BAD_DIR}/bad_node.gltf
+  "{\"asset\":{\"version\":\"2.0\"},\"scenes\":[{\"nodes\":[0]}],\"nodes\":[{\"mesh\":5}]}")
+file(WRITE ${BAD_DIR}/missing_buffer.gltf
+  "{\"asset\":{\"version\":\"2.0\"},\"buffers\":[{\"uri\":\"nowhere.bin\",\"byteLength\":12}]}")
+set(TENTACLE ${CMAKE_SOURCE_DIR}/assets/tentacle.gltf)
+set(failure_cases
+  "unknown_command|glskin: unknown command 'rendr'|rendr"
+  "unknown_option|unknown option '--frame'|render;${TENTACLE};--frame;3"
+  "missing_model|missing argument|render"
+  "bad_size|--size 12:34|render;${TENTACLE};--size;12:34"
+  "bad_backend|--backend vulkan|render;${TENTACLE};--backend;vulkan"
+  "bad_time|--time soon|render;${TENTACLE};--time;soon"
+  "time_and_frames|either --time or --frames|render;${TENTACLE};--time;1;--frames;3"
+  "bad_animation|no animation of that name|render;${TENTACLE};--animation;walk"
+  "animation_out_of_range|the file has 2 animations|pose;${TENTACLE};--animation;7"
+  "bad_camera|seven numbers|render;${TENTACLE};--camera;1,2,3"
+  "bad_pattern|only %d|render;${TENTACLE};--output;${BAD_DIR}/x_%s.png"
+  "pattern_without_number|needs a frame number|render;${TENTACLE};--frames;3;--output;${BAD_DIR}/x.png"
+  "missing_file|no_such_file.gltf|info;${BAD_DIR}/no_such_file.gltf"
+  "not_json|not_json.gltf|info;${BAD_DIR}/not_json.gltf"
+  "truncated_glb|truncated.glb|info;${BAD_DIR}/truncated.glb"
+  "node_mesh_out_of_range|/nodes/0/mesh|render;${BAD_DIR}/bad_node.gltf"
+  "missing_buffer|nowhere.bin|pose;${BAD_DIR}/missing_buffer.gltf"
+  "bad_times|--times 0,,1|pose;${TENTACLE};--times;0,,1"
+  "compare_missing_image|no_such.png|compare;${BAD_DIR}/no_such.png;${BAD_DIR}/no_such.png"
+)
+foreach(case IN LISTS failure_cases)
+  string(REPLACE "|" ";" parts "${case}")
+  list(GET parts 0 name)
+  list(GET parts 1 expected)
+  list(SUBLIST parts 2 -1 command_args)
+  add_test(NAME app_rejects_${name} COMMAND ${EXPECT_FAILURE} 2 "${expected}" ${GLSKIN_BIN} ${command_args})
+endforeach()
+
+# Golden images: every case with EGL and with OSMesa against the same PNG (byte-identical on llvmpipe).
+set(GLSKIN_GOLDEN_COMPARE "--max-diff;0" CACHE STRING
+    "glskin compare options for golden tests (strict on llvmpipe; e.g. --threshold;8;--max-diff;255;--max-fraction;0.002 on other drivers)")
+file(STRINGS ${CMAKE_SOURCE_DIR}/tests/golden/cases.txt golden_lines REGEX "^(core|samples) ")
+foreach(line IN LISTS golden_lines)
+  string(REPLACE "@SAMPLES@" "${GLSKIN_SAMPLES_DIR}" line "${line}")
+  separate_arguments(words UNIX_COMMAND "${line}")
+  list(POP_FRONT words label name)
+  if(label STREQUAL "samples" AND NOT GLSKIN_HAVE_SAMPLES)
+    continue()
+  endif()
+  foreach(backend egl osmesa)
+    add_test(NAME golden_${name}_${backend}
+      COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/golden.sh ${GLSKIN_BIN} ${CMAKE_SOURCE_DIR}/tests/golden
+              ${CMAKE_BINARY_DIR}/golden-out ${name} ${backend} ${GLSKIN_GOLDEN_COMPARE} -- ${words} --backend ${backend}
+      WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+    if(label STREQUAL "samples")
+      set_tests_properties(golden_${name}_${backend} PROPERTIES LABELS samples)
+    endif()
+  endforeach()
+endforeach()
+
+add_executable(test_app_cpu_gpu_skinning test_app_cpu_gpu_skinning.cpp)
+target_link_libraries(test_app_cpu_gpu_skinning PRIVATE glskin_gltf glskin_anim glskin_skin glskin_gpu
+                      glskin_context GTest::gtest_main)
+target_compile_definitions(test_app_cpu_gpu_skinning PRIVATE GLSKIN_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+gtest_discover_tests(test_app_cpu_gpu_skinning DISCOVERY_TIMEOUT 60)
+
+# `glskin pose` against an independent evaluator in plain Python (pose_reference.py).
+find_package(Python3 COMPONENTS Interpreter)
+if(Python3_FOUND)
+  set(POSE_REFERENCE ${CMAKE_CURRENT_SOURCE_DIR}/pose_reference.py)
+  # Times before the first key, between keys, on a key and after the last key.
+  add_test(NAME app_pose_matches_reference_tentacle_wave
+    COMMAND ${Python3_EXECUTABLE} ${POSE_REFERENCE} ${GLSKIN_BIN} ${TENTACLE} 0 -0.5,0,0.123,0.5,1.01,1.999,3)
+  add_test(NAME app_pose_matches_reference_tentacle_curl
+    COMMAND ${Python3_EXECUTABLE} ${POSE_REFERENCE} ${GLSKIN_BIN} ${TENTACLE} 1 0,0.25,0.5,1,1.6,2,2.5)
+  add_test(NAME app_pose_matches_reference_tentacle_rest
+    COMMAND ${Python3_EXECUTABLE} ${POSE_REFERENCE} ${GLSKIN_BIN} ${TENTACLE} none 0)
+  if(GLSKIN_HAVE_SAMPLES)
+    foreach(sample SimpleSkin RiggedSimple RiggedFigure CesiumMan BoxAnimated AnimatedTriangle)
+      add_test(NAME app_pose_matches_reference_${sample}
+        COMMAND ${Python3_EXECUTABLE} ${POSE_REFERENCE} ${GLSKIN_BIN} ${GLSKIN_SAMPLES_DIR}/${sample}/${sample}.gltf
+                0 -1,0,0.1,0.25,0.5,0.77,1.0,1.3,2.2,6)
+      set_tests_properties(app_pose_matches_reference_${sample} PROPERTIES LABELS samples)
+    endforeach()
+    foreach(animation RANGE 0 8)
+      add_test(NAME app_pose_matches_reference_InterpolationTest_${animation}
+        COMMAND ${Python3_EXECUTABLE} ${POSE_REFERENCE} ${GLSKIN_BIN}
+                ${GLSKIN_SAMPLES_DIR}/InterpolationTest/InterpolationTest.gltf ${animation} 0,0.3,0.5,1.1,1.5,2.7,3.2)
+      set_tests_properties(app_pose_matches_reference_InterpolationTest_${animation} PROPERTIES LABELS samples)
+    endforeach()
+  endif()
+endif()

@@ -1,0 +1,248 @@
+#!/usr/bin/env python3
+"""An independent glTF 2.0 pose evaluator in plain Python, to check `glskin pose` against.
+
+It shares no code with glskin: it reads the file itself (JSON, data: URIs, external buffers, GLB), samples
+the animation as the glTF 2.0 spec's Appendix C says (STEP, LINEAR with slerp, CUBICSPLINE), composes
+T*R*S (or the node matrix), walks the hierarchy, builds world(joint) x inverseBind palettes and skins the
+vertices with linear blend skinning (weights renormalized to sum 1, as glskin's loader does). Then it runs
+`glskin pose` on the same file and times and compares every world matrix and skinned position.
+
+Usage: pose_reference.py GLSKIN MODEL ANIMATION TIMES [TOLERANCE]
+Exit 0 when everything agrees within TOLERANCE (default 1e-4 times the model's size), 1 otherwise.
+"""
+import base64
+import json
+import math
+import os
+import struct
+import subprocess
+import sys
+
+COMPONENTS = {"SCALAR": 1, "VEC2": 2, "VEC3": 3, "VEC4": 4, "MAT4": 16}
+FORMATS = {5120: ("b", 1), 5121: ("B", 1), 5122: ("h", 2), 5123: ("H", 2), 5125: ("I", 4), 5126: ("f", 4)}
+NORMALIZE = {5120: lambda v: max(v / 127.0, -1.0), 5121: lambda v: v / 255.0,
+             5122: lambda v: max(v / 32767.0, -1.0), 5123: lambda v: v / 65535.0}
+
+
+def load(path):
+    data = open(path, "rb").read()
+    chunk = None
+    if data[:4] == b"glTF":
+        json_len = struct.unpack_from("<I", data, 12)[0]
+        doc = json.loads(data[20:20 + json_len])
+        if len(data) > 20 + json_len:
+            bin_len = struct.unpack_from("<I", data, 20 + json_len)[0]
+            chunk = data[28 + json_len:28 + json_len + bin_len]
+    else:
+        doc = json.loads(data)
+    buffers = []
+    for b in doc.get("buffers", []):
+        uri = b.get("uri")
+        if uri is None:
+            buffers.append(chunk)
+        elif uri.startswith("data:"):
+            buffers.append(base64.b64decode(uri.split(",", 1)[1]))
+        else:
+            buffers.append(open(os.path.join(os.path.dirname(path), uri), "rb").read())
+    return doc, buffers
+
+
+def accessor(doc, buffers, index, normalized_override=None):
+    acc = doc["accessors"][index]
+    fmt, size = FORMATS[acc["componentType"]]
+    n = COMPONENTS[acc["type"]]
+    count = acc["count"]
+    normalized = acc.get("normalized", False) if normalized_override is None else normalized_override
+    out = [[0.0] * n for _ in range(count)]
+    if "bufferView" in acc:
+        view = doc["bufferViews"][acc["bufferView"]]
+        buf = buffers[view["buffer"]]
+        base = view.get("byteOffset", 0) + acc.get("byteOffset", 0)
+        stride = view.get("byteStride", size * n)
+        for i in range(count):
+            out[i] = list(struct.unpack_from("<" + fmt * n, buf, base + i * stride))
+    if normalized and acc["componentType"] in NORMALIZE:
+        f = NORMALIZE[acc["componentType"]]
+        out = [[f(v) for v in row] for row in out]
+    return out
+
+
+def mat_mul(a, b):  # column-major 4x4 as flat lists of 16
+    return [sum(a[k * 4 + r] * b[c * 4 + k] for k in range(4)) for c in range(4) for r in range(4)]
+
+
+def trs_matrix(t, q, s):
+    x, y, z, w = q
+    r = [1 - 2 * (y * y + z * z), 2 * (x * y + z * w), 2 * (x * z - y * w),
+         2 * (x * y - z * w), 1 - 2 * (x * x + z * z), 2 * (y * z + x * w),
+         2 * (x * z + y * w), 2 * (y * z - x * w), 1 - 2 * (x * x + y * y)]
+    return [r[0] * s[0], r[1] * s[0], r[2] * s[0], 0, r[3] * s[1], r[4] * s[1], r[5] * s[1], 0,
+            r[6] * s[2], r[7] * s[2], r[8] * s[2], 0, t[0], t[1], t[2], 1]
+
+
+def slerp(a, b, u):
+    d = sum(x * y for x, y in zip(a, b))
+    if d < 0:
+        b, d = [-x for x in b], -d
+    if d > 0.9995:
+        r = [x + (y - x) * u for x, y in zip(a, b)]
+    else:
+        th = math.acos(min(d, 1.0))
+        sa, sb = math.sin((1 - u) * th) / math.sin(th), math.sin(u * th) / math.sin(th)
+        r = [sa * x + sb * y for x, y in zip(a, b)]
+    n = math.sqrt(sum(x * x for x in r))
+    return [x / n for x in r]
+
+
+def sample(times, values, mode, t, rotation):
+    if mode == "CUBICSPLINE":
+        key = lambda k: values[3 * k + 1]
+    else:
+        key = lambda k: values[k]
+    if t <= times[0] or len(times) == 1:
+        return list(key(0))
+    if t >= times[-1]:
+        return list(key(len(times) - 1))
+    k = max(i for i in range(len(times) - 1) if times[i] <= t)
+    dt = times[k + 1] - times[k]
+    u = (t - times[k]) / dt
+    if mode == "STEP":
+        return list(key(k))
+    if mode == "LINEAR":
+        if rotation:
+            return slerp(key(k), key(k + 1), u)
+        return [x + (y - x) * u for x, y in zip(key(k), key(k + 1))]
+    v0, b0, a1, v1 = values[3 * k + 1], values[3 * k + 2], values[3 * (k + 1)], values[3 * (k + 1) + 1]
+    u2, u3 = u * u, u * u * u
+    h = (2 * u3 - 3 * u2 + 1, (u3 - 2 * u2 + u) * dt, -2 * u3 + 3 * u2, (u3 - u2) * dt)
+    r = [h[0] * p + h[1] * m0 + h[2] * q + h[3] * m1 for p, m0, q, m1 in zip(v0, b0, v1, a1)]
+    if rotation:
+        n = math.sqrt(sum(x * x for x in r))
+        r = [x / n for x in r]
+    return r
+
+
+def evaluate(doc, buffers, animation, t):
+    nodes = doc.get("nodes", [])
+    local = []
+    for n in nodes:
+        local.append({"t": list(n.get("translation", [0, 0, 0])), "r": list(n.get("rotation", [0, 0, 0, 1])),
+                      "s": list(n.get("scale", [1, 1, 1])), "m": n.get("matrix"), "animated": False})
+    if animation is not None:
+        anim = doc["animations"][animation]
+        for ch in anim["channels"]:
+            target = ch["target"]
+            if "node" not in target or target["path"] == "weights":
+                continue
+            smp = anim["samplers"][ch["sampler"]]
+            times = [v[0] for v in accessor(doc, buffers, smp["input"])]
+            values = accessor(doc, buffers, smp["output"])
+            path = target["path"]
+            value = sample(times, values, smp.get("interpolation", "LINEAR"), t, path == "rotation")
+            local[target["node"]][{"translation": "t", "rotation": "r", "scale": "s"}[path]] = value
+            local[target["node"]]["animated"] = True
+    parent = [-1] * len(nodes)
+    for i, n in enumerate(nodes):
+        for c in n.get("children", []):
+            parent[c] = i
+    world = [None] * len(nodes)
+
+    def world_of(i):
+        if world[i] is None:
+            l = local[i]
+            m = l["m"] if l["m"] is not None and not l["animated"] else trs_matrix(l["t"], l["r"], l["s"])
+            world[i] = m if parent[i] < 0 else mat_mul(world_of(parent[i]), m)
+        return world[i]
+
+    for i in range(len(nodes)):
+        world_of(i)
+    return world
+
+
+def skinned_positions(doc, buffers, world, node, prim):
+    skin = doc["skins"][node["skin"]]
+    joints = skin["joints"]
+    ibm = accessor(doc, buffers, skin["inverseBindMatrices"]) if "inverseBindMatrices" in skin else \
+        [[1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1]] * len(joints)
+    palette = [mat_mul(world[j], ibm[i]) for i, j in enumerate(joints)]
+    attrs = prim["attributes"]
+    pos = accessor(doc, buffers, attrs["POSITION"])
+    sets = []
+    for s in range(2):
+        if "JOINTS_%d" % s in attrs:
+            sets.append((accessor(doc, buffers, attrs["JOINTS_%d" % s], normalized_override=False),
+                         accessor(doc, buffers, attrs["WEIGHTS_%d" % s])))
+    out = []
+    for v, p in enumerate(pos):
+        influences = [(js[v][k], ws[v][k]) for js, ws in sets for k in range(4)]
+        total = sum(w for _, w in influences)
+        if total <= 0:
+            influences, total = [(influences[0][0], 1.0)], 1.0
+        acc = [0.0, 0.0, 0.0]
+        for j, w in influences:
+            if w == 0:
+                continue
+            m = palette[int(j)]
+            for r in range(3):
+                acc[r] += (w / total) * (m[r] * p[0] + m[4 + r] * p[1] + m[8 + r] * p[2] + m[12 + r])
+        out.extend(acc)
+    return out
+
+
+def scene_nodes(doc):
+    scene = doc.get("scene", 0)
+    roots = doc["scenes"][scene]["nodes"] if doc.get("scenes") else []
+    seen, stack = [], list(roots)
+    while stack:
+        n = stack.pop()
+        seen.append(n)
+        stack.extend(doc["nodes"][n].get("children", []))
+    return set(seen)
+
+
+def main():
+    glskin, model, animation_arg, times_arg = sys.argv[1:5]
+    doc, buffers = load(model)
+    animation = None if animation_arg == "none" else int(animation_arg)
+    times = [float(t) for t in times_arg.split(",")]
+    got = json.loads(subprocess.run([glskin, "pose", model, "--animation", animation_arg, "--times", times_arg],
+                                    check=True, capture_output=True, text=True).stdout)
+    in_scene = scene_nodes(doc)
+    # The tolerance scales with the model: 1e-4 of its rest-pose extent unless given.
+    size = 1.0
+    for mesh in doc.get("meshes", []):
+        for prim in mesh["primitives"]:
+            acc = doc["accessors"][prim["attributes"]["POSITION"]]
+            if "min" in acc and "max" in acc:
+                size = max(size, max(b - a for a, b in zip(acc["min"], acc["max"])))
+    tolerance = float(sys.argv[5]) if len(sys.argv) > 5 else 1e-4 * size
+    worst_matrix = worst_position = 0.0
+    checked_positions = 0
+    for frame, t in zip(got["frames"], times):
+        world = evaluate(doc, buffers, animation, t)
+        for i, m in enumerate(frame["nodes"]):
+            if i not in in_scene:
+                assert m is None, "node %d is outside the scene but has a matrix" % i
+                continue
+            worst_matrix = max(worst_matrix, max(abs(a - b) for a, b in zip(m, world[i])))
+        expected_meshes = [(i, p) for i in sorted(in_scene) for p in range(
+            len(doc["meshes"][doc["nodes"][i]["mesh"]]["primitives"]) if "mesh" in doc["nodes"][i] and
+            "skin" in doc["nodes"][i] else 0)]
+        assert sorted((m["node"], m["primitive"]) for m in frame["meshes"]) == expected_meshes, \
+            "skinned primitives differ: %s" % [(m["node"], m["primitive"]) for m in frame["meshes"]]
+        for m in frame["meshes"]:
+            node = doc["nodes"][m["node"]]
+            ref = skinned_positions(doc, buffers, world, node, doc["meshes"][node["mesh"]]["primitives"][m["primitive"]])
+            assert len(ref) == len(m["positions"]), "position count"
+            worst_position = max([worst_position] + [abs(a - b) for a, b in zip(ref, m["positions"])])
+            checked_positions += len(ref) // 3
+    ok = worst_matrix <= tolerance and worst_position <= tolerance
+    print("%s: %d times, %d nodes, %d skinned positions; max diff: matrices %.3g, positions %.3g "
+          "(tolerance %.3g): %s" % (os.path.basename(model), len(times), len(doc.get("nodes", [])),
+                                    checked_positions, worst_matrix, worst_position, tolerance,
+                                    "ok" if ok else "FAIL"))
+    return 0 if ok else 1
+
+
+if __name__ == "__main__":
+    sys.exit(main())
