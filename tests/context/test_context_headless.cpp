@@ -70,8 +70,13 @@ std::string gl_string(const Gl& gl, GLenum name) {
   return s ? reinterpret_cast<const char*>(s) : "";
 }
 
-// Asserts a 3.3+ core llvmpipe context is current.
-void expect_core_llvmpipe(const Gl& gl) {
+// True when EGL sees a real GPU: its contexts then need not be llvmpipe (OSMesa always is).
+bool egl_has_hardware_device() {
+  return describe_egl_devices().find(": hardware") != std::string::npos;
+}
+
+// Asserts a 3.3+ core context is current, on llvmpipe unless it may be a real GPU.
+void expect_core_llvmpipe(const Gl& gl, bool may_be_gpu = false) {
   ASSERT_NE(gl.GetString, nullptr);
   const std::string version = gl_string(gl, GL_VERSION);
   const std::string renderer = gl_string(gl, GL_RENDERER);
@@ -83,7 +88,9 @@ void expect_core_llvmpipe(const Gl& gl) {
   EXPECT_GE(major * 10 + minor, 33) << version;
   EXPECT_NE(profile & GL_CONTEXT_CORE_PROFILE_BIT, 0) << "profile mask " << profile;
   EXPECT_NE(version.find("Core Profile"), std::string::npos) << version;
-  EXPECT_NE(renderer.find("llvmpipe"), std::string::npos) << renderer;
+  if (!may_be_gpu) {
+    EXPECT_NE(renderer.find("llvmpipe"), std::string::npos) << renderer;
+  }
   EXPECT_EQ(gl.GetError(), static_cast<GLenum>(GL_NO_ERROR));
 }
 
@@ -133,7 +140,7 @@ void check_backend(Backend backend, const std::string& expected_name_prefix,
   EXPECT_EQ(error, "");
   EXPECT_EQ(ctx->backend_name().rfind(expected_name_prefix, 0), 0u) << ctx->backend_name();
   const Gl gl = load_gl(*ctx);
-  expect_core_llvmpipe(gl);
+  expect_core_llvmpipe(gl, ctx->backend_name() != "osmesa" && egl_has_hardware_device());
   std::printf("%s: %s | %s\n", ctx->backend_name().c_str(), gl_string(gl, GL_VERSION).c_str(),
               gl_string(gl, GL_RENDERER).c_str());
   expect_all_pixels(clear_fbo_and_read(gl, 7, 5, colour), bytes);
@@ -144,6 +151,10 @@ TEST(ContextHeadless, ReportsEglDevices) {
   const std::string devices = describe_egl_devices();
   std::printf("EGL devices: %s\n", devices.c_str());
   EXPECT_FALSE(devices.empty());
+  std::string error;
+  auto ctx = create_headless(Backend::Egl, &error);
+  ASSERT_NE(ctx, nullptr) << error;
+  EXPECT_EQ(ctx->backend_name(), egl_has_hardware_device() ? "egl (device)" : "egl (surfaceless)");
 }
 
 TEST(ContextHeadless, EglClearsAnFboToTheExactColour) {
@@ -217,7 +228,7 @@ TEST(ContextHeadless, TwoLiveEglContextsShareTheDisplaySafely) {
   second.reset();
   first->make_current();
   const Gl gl = load_gl(*first);
-  expect_core_llvmpipe(gl);
+  expect_core_llvmpipe(gl, egl_has_hardware_device());
   expect_all_pixels(clear_fbo_and_read(gl, 3, 3, kClear), kClearBytes);
 }
 
