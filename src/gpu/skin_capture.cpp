@@ -1,5 +1,6 @@
 #include "gpu/skin_capture.hpp"
 
+#include "gpu/framebuffer.hpp"
 #include "gpu/gpu_asset.hpp"
 #include "gpu/shader.hpp"
 #include "gpu/shader_sources.hpp"
@@ -26,6 +27,15 @@ std::string capture_skinned_positions(const GlApi& gl, const scene::Primitive& p
   GLuint program = 0;
   if (std::string error = build_program(gl, source, program); !error.empty())
     return "capture program: " + error;
+
+  // Even with rasterization discarded a draw needs a complete framebuffer, and a headless context's
+  // default one is not (GL_INVALID_FRAMEBUFFER_OPERATION).
+  Framebuffer target(gl);
+  if (std::string error = target.resize(1, 1); !error.empty()) {
+    gl.DeleteProgram(program);
+    return error;
+  }
+  target.bind();
 
   GpuPrimitive gpu;
   if (std::string error = upload_primitive(gl, points, "primitive", gpu); !error.empty()) {
