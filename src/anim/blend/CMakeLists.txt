@@ -1,0 +1,1 @@
+# glskin_anim_blend: playback and blending (to be written)

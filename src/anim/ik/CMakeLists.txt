@@ -1,0 +1,1 @@
+# glskin_anim_ik: inverse kinematics (to be written)
