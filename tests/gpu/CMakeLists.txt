@@ -21,3 +21,11 @@ gtest_discover_tests(test_gpu_render DISCOVERY_TIMEOUT 60)
 add_executable(test_gpu_skin_capture test_gpu_skin_capture.cpp)
 target_link_libraries(test_gpu_skin_capture PRIVATE glskin_gpu glskin_context GTest::gtest_main)
 gtest_discover_tests(test_gpu_skin_capture DISCOVERY_TIMEOUT 60)
+
+add_executable(test_gpu_backends test_gpu_backends.cpp)
+target_link_libraries(test_gpu_backends PRIVATE glskin_gpu glskin_context GTest::gtest_main)
+gtest_discover_tests(test_gpu_backends DISCOVERY_TIMEOUT 60)
+
+add_executable(test_gpu_no_alloc test_gpu_no_alloc.cpp)
+target_link_libraries(test_gpu_no_alloc PRIVATE glskin_gpu glskin_context GTest::gtest_main)
+gtest_discover_tests(test_gpu_no_alloc DISCOVERY_TIMEOUT 60)

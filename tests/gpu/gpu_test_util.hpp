@@ -15,6 +15,8 @@
 #include "scene/asset.hpp"
 #include "scene/hierarchy.hpp"
 
+#include <glm/gtc/matrix_transform.hpp>
+
 namespace glskin::gpu::test {
 
 // A context and a loaded function table, current on this thread for the whole test binary.
@@ -90,6 +92,60 @@ inline anim::Pose pose_with_world(const scene::Asset& asset, const glm::mat4& wo
   pose.local.resize(asset.nodes.size());
   pose.world.assign(asset.nodes.size(), world);
   pose.palettes.resize(asset.skins.size());
+  return pose;
+}
+
+// A tube along +Y from y = 0 to 2 (radius 0.25, 24 sides, 17 rings), skinned to two joints: node 1
+// at the origin and its child node 2 at y = 1. Weights blend linearly from joint 0 to joint 1 between
+// y = 0.6 and 1.4, and every vertex carries 4 influence slots (the last two with weight 0).
+inline scene::Asset two_joint_tube() {
+  constexpr int kSides = 24;
+  constexpr int kRings = 17;
+  scene::Primitive p;
+  for (int r = 0; r < kRings; ++r) {
+    const float y = 2.0f * static_cast<float>(r) / (kRings - 1);
+    const float w1 = std::fmin(std::fmax((y - 0.6f) / 0.8f, 0.0f), 1.0f);
+    for (int s = 0; s < kSides; ++s) {
+      const float a = 2.0f * 3.14159265f * static_cast<float>(s) / kSides;
+      p.positions.emplace_back(0.25f * std::cos(a), y, -0.25f * std::sin(a));
+      p.normals.emplace_back(std::cos(a), 0.0f, -std::sin(a));
+      p.joints0.emplace_back(0, 1, 0, 0);
+      p.weights0.emplace_back(1.0f - w1, w1, 0.0f, 0.0f);
+    }
+  }
+  // Counter-clockwise seen from outside.
+  for (int r = 0; r + 1 < kRings; ++r) {
+    for (int s = 0; s < kSides; ++s) {
+      const uint32_t a = r * kSides + s, b = r * kSides + (s + 1) % kSides;
+      const uint32_t c = a + kSides, d = b + kSides;
+      p.indices.insert(p.indices.end(), {a, b, d, a, d, c});
+    }
+  }
+  scene::Material material;
+  material.base_color_factor = {0.9f, 0.45f, 0.15f, 1.0f};
+  scene::Asset asset = single_node_asset(p, material);
+  asset.nodes[0].skin = 0;
+  scene::Node root, tip;
+  root.children = {2};
+  tip.rest.translation = {0, 1, 0};
+  asset.nodes.push_back(root);
+  asset.nodes.push_back(tip);
+  asset.scenes[0].roots = {0, 1};
+  scene::Skin skin;
+  skin.joints = {1, 2};
+  skin.inverse_bind_matrices = {glm::mat4(1.0f), glm::translate(glm::mat4(1.0f), glm::vec3(0, -1, 0))};
+  asset.skins.push_back(skin);
+  EXPECT_EQ(scene::compute_hierarchy(asset), "");
+  return asset;
+}
+
+// The tube's pose with joint 1 bent by `degrees` about +Z: world and palettes by hand.
+inline anim::Pose bent_pose(const scene::Asset& asset, float degrees) {
+  anim::Pose pose = pose_with_world(asset, glm::mat4(1.0f));
+  pose.world[2] = glm::rotate(glm::translate(glm::mat4(1.0f), glm::vec3(0, 1, 0)), glm::radians(degrees),
+                              glm::vec3(0, 0, 1));
+  pose.palettes[0] = {pose.world[1] * asset.skins[0].inverse_bind_matrices[0],
+                      pose.world[2] * asset.skins[0].inverse_bind_matrices[1]};
   return pose;
 }
 

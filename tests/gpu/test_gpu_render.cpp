@@ -296,5 +296,63 @@ TEST_F(Render, BadInputIsAnError) {
   EXPECT_TRUE(exact(pixel(image, kSize, 32, 32), kBackgroundRgba));
 }
 
+// The picture to look at: a bent two-joint tube, framed by frame_bounds, with its skeleton on top.
+// Written to the build folder as gpu_two_joint_tube.png.
+TEST_F(Render, BentTubeWithSkeletonOverlay) {
+  const scene::Asset asset = test::two_joint_tube();
+  const anim::Pose pose = test::bent_pose(asset, 50.0f);
+  // Bounds of the skinned vertices (CPU formula), for the automatic camera.
+  const scene::Primitive& p = asset.meshes[0].primitives[0];
+  glm::vec3 lo(1e30f), hi(-1e30f);
+  for (size_t v = 0; v < p.positions.size(); ++v) {
+    glm::mat4 m(0.0f);
+    for (int i = 0; i < 4; ++i) m += p.weights0[v][i] * pose.palettes[0][p.joints0[v][i]];
+    const glm::vec3 q(m * glm::vec4(p.positions[v], 1.0f));
+    lo = glm::min(lo, q);
+    hi = glm::max(hi, q);
+  }
+  RenderOptions o = options();
+  o.width = 320;
+  o.height = 240;
+  o.light_direction = {-0.4f, -0.5f, -0.75f};
+  const Camera camera = frame_bounds(lo, hi, 320.0f / 240.0f);
+  Renderer renderer(gl());
+  ASSERT_EQ(renderer.upload(asset), "");
+  ASSERT_EQ(renderer.draw(asset, 0, pose, camera, o), "");
+  DebugLines lines(gl());
+  const glm::vec3 joint0(pose.world[1][3]), joint1(pose.world[2][3]);
+  const glm::vec3 tip(pose.world[2] * glm::vec4(0, 1, 0, 1));
+  lines.add_line(joint0, joint1, {0.2f, 1.0f, 0.4f});
+  lines.add_line(joint1, tip, {0.2f, 1.0f, 0.4f});
+  lines.add_point(joint0, {1.0f, 1.0f, 0.0f});
+  lines.add_point(joint1, {1.0f, 1.0f, 0.0f});
+  const glm::mat4 view_projection = camera.projection(320.0f / 240.0f) * camera.view();
+  ASSERT_EQ(lines.draw(view_projection, true, 7.0f), "");
+  std::vector<uint8_t> image;
+  renderer.framebuffer().read_rgba(image);
+  ASSERT_NE(
+      stbi_write_png(GLSKIN_TEST_OUTPUT_DIR "/gpu_two_joint_tube.png", 320, 240, 4, image.data(), 320 * 4),
+      0);
+
+  // Corners are background; joint 1's projected pixel is the overlay point; the tube's middle is lit.
+  for (int corner = 0; corner < 4; ++corner) {
+    EXPECT_TRUE(exact(pixel(image, 320, (corner & 1) ? 319 : 0, (corner & 2) ? 239 : 0), kBackgroundRgba));
+  }
+  const glm::vec4 clip = view_projection * glm::vec4(joint1, 1.0f);
+  const int jx = static_cast<int>(std::floor((clip.x / clip.w + 1.0f) * 0.5f * 320.0f));
+  const int jy = static_cast<int>(std::floor((1.0f - clip.y / clip.w) * 0.5f * 240.0f));
+  EXPECT_TRUE(exact(pixel(image, 320, jx, jy), {255, 255, 0, 255})) << jx << ", " << jy;
+  int tube_pixels = 0;
+  for (int y = 0; y < 240; ++y) {
+    for (int x = 0; x < 320; ++x) {
+      const Rgba c = pixel(image, 320, x, y);
+      tube_pixels += c.r > c.b + 40;  // orange, not the blue-grey background
+    }
+  }
+  // The framed tube fills a good part of the image but not all of it.
+  EXPECT_GT(tube_pixels, 320 * 240 / 20);
+  EXPECT_LT(tube_pixels, 320 * 240 / 2);
+}
+
 }  // namespace
 }  // namespace glskin::gpu

@@ -1,0 +1,83 @@
+// The per-frame path allocates nothing after warm-up (DESIGN.md): palette upload, draw, overlay and
+// read-back, counted by replacing the global operator new in this test binary.
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <cstdlib>
+#include <new>
+#include <vector>
+
+#include "gpu/debug_lines.hpp"
+#include "gpu/renderer.hpp"
+#include "gpu_test_util.hpp"
+
+namespace {
+std::atomic<bool> counting{false};
+std::atomic<long> allocations{0};
+}  // namespace
+
+// GCC 12 flags malloc/free inside a replaced operator new/delete pair as mismatched; they match here.
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
+void* operator new(std::size_t size) {
+  if (counting.load(std::memory_order_relaxed)) allocations.fetch_add(1, std::memory_order_relaxed);
+  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
+  throw std::bad_alloc();
+}
+void operator delete(void* p) noexcept {
+  std::free(p);
+}
+void operator delete(void* p, std::size_t) noexcept {
+  std::free(p);
+}
+
+namespace glskin::gpu {
+namespace {
+
+TEST(NoAlloc, FramesAfterWarmUpAllocateNothing) {
+  test::Gpu& g = test::gpu();
+  ASSERT_EQ(g.error, "");
+  const scene::Asset asset = test::two_joint_tube();
+  anim::Pose pose = test::bent_pose(asset, 10.0f);
+  const anim::Pose bent = pose;
+  const anim::Pose other = test::bent_pose(asset, 60.0f);
+  Renderer renderer(g.gl);
+  ASSERT_EQ(renderer.upload(asset), "");
+  DebugLines lines(g.gl);
+  RenderOptions options;
+  options.width = 80;
+  options.height = 60;
+  const Camera camera = frame_bounds({-1, 0, -0.3f}, {0.3f, 2, 0.3f}, 80.0f / 60.0f);
+  const glm::mat4 view_projection = camera.projection(80.0f / 60.0f) * camera.view();
+  std::vector<uint8_t> image;
+
+  auto frame = [&](int i) {
+    // What an evaluator does each frame: overwrite the pose in place, here alternating two bends.
+    const anim::Pose& from = (i % 2 == 0) ? other : bent;
+    pose.world[2] = from.world[2];
+    pose.palettes[0][1] = from.palettes[0][1];
+    EXPECT_TRUE(renderer.draw(asset, 0, pose, camera, options).empty());
+    lines.clear();
+    lines.add_line(glm::vec3(pose.world[1][3]), glm::vec3(pose.world[2][3]), {0, 1, 0});
+    lines.add_point(glm::vec3(pose.world[2][3]), {1, 1, 0});
+    EXPECT_TRUE(lines.draw(view_projection, true).empty());
+    renderer.framebuffer().read_rgba(image);
+  };
+  for (int i = 0; i < 3; ++i) frame(i);  // warm-up: shaders, buffers, vectors
+
+  allocations = 0;
+  counting = true;
+  for (int i = 0; i < 5; ++i) frame(i);
+  counting = false;
+  EXPECT_EQ(allocations.load(), 0);
+  EXPECT_EQ(image.size(), static_cast<size_t>(80 * 60 * 4));
+
+  // The counter works: a frame that grows the overlay must allocate.
+  counting = true;
+  for (int i = 0; i < 64; ++i) lines.add_point({0, 0, 0}, {1, 0, 0});
+  counting = false;
+  EXPECT_GT(allocations.load(), 0);
+}
+
+}  // namespace
+}  // namespace glskin::gpu
