@@ -112,6 +112,7 @@ class EglContext final : public Context {
       : display_(display), context_(context), name_(std::move(name)) {}
   ~EglContext() override {
     eglBindAPI(EGL_OPENGL_API);
+    // Unbind first so that eglDestroyContext and eglTerminate free it now rather than deferred.
     if (eglGetCurrentContext() == context_) {
       eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
     }
@@ -126,6 +127,11 @@ class EglContext final : public Context {
   void make_current() override {
     // The current context is per client API; glskin's is desktop OpenGL.
     eglBindAPI(EGL_OPENGL_API);
+    // eglMakeCurrent of the context EGL already holds is a no-op, even when an OSMesa context has
+    // taken Mesa's GL dispatch since: unbinding first makes the rebind take effect.
+    if (eglGetCurrentContext() == context_) {
+      eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
+    }
     eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, context_);
   }
 

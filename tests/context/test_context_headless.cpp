@@ -20,6 +20,7 @@ namespace {
 struct Gl {
   PFNGLGETSTRINGPROC GetString = nullptr;
   PFNGLGETINTEGERVPROC GetIntegerv = nullptr;
+  PFNGLGETFLOATVPROC GetFloatv = nullptr;
   PFNGLGETERRORPROC GetError = nullptr;
   PFNGLCLEARCOLORPROC ClearColor = nullptr;
   PFNGLCLEARPROC Clear = nullptr;
@@ -47,6 +48,7 @@ Gl load_gl(const Context& ctx) {
   const ProcLoader l = ctx.proc_loader();
   load(l, gl.GetString, "glGetString");
   load(l, gl.GetIntegerv, "glGetIntegerv");
+  load(l, gl.GetFloatv, "glGetFloatv");
   load(l, gl.GetError, "glGetError");
   load(l, gl.ClearColor, "glClearColor");
   load(l, gl.Clear, "glClear");
@@ -242,6 +244,69 @@ TEST(ContextHeadless, MakeCurrentSwitchesBetweenBackends) {
   expect_all_pixels(clear_fbo_and_read(load_gl(*osmesa), 2, 2, {0.0f, 1.0f, 1.0f, 1.0f}), {0, 255, 255, 255});
   egl->make_current();
   expect_all_pixels(clear_fbo_and_read(load_gl(*egl), 2, 2, {1.0f, 0.0f, 1.0f, 1.0f}), {255, 0, 255, 255});
+}
+
+float clear_red(const Gl& gl) {
+  float rgba[4] = {-1, -1, -1, -1};
+  gl.GetFloatv(GL_COLOR_CLEAR_VALUE, rgba);
+  return rgba[0];
+}
+
+// Each context keeps its own state: after make_current, calls reach that context and no other,
+// even across EGL (libglvnd's dispatch) and OSMesa (Mesa's own dispatch).
+TEST(ContextHeadless, MakeCurrentReachesTheRightContextsState) {
+  std::string error;
+  auto egl = create_headless(Backend::Egl, &error);
+  ASSERT_NE(egl, nullptr) << error;
+  const Gl gl_egl = load_gl(*egl);
+  gl_egl.ClearColor(0.25f, 0, 0, 0);
+  auto osmesa = create_headless(Backend::OsMesa, &error);
+  ASSERT_NE(osmesa, nullptr) << error;
+  const Gl gl_osmesa = load_gl(*osmesa);
+  gl_osmesa.ClearColor(0.5f, 0, 0, 0);
+  EXPECT_EQ(clear_red(gl_osmesa), 0.5f);
+  egl->make_current();
+  EXPECT_EQ(clear_red(gl_egl), 0.25f);
+  osmesa->make_current();
+  EXPECT_EQ(clear_red(gl_osmesa), 0.5f);
+  egl->make_current();
+  EXPECT_EQ(clear_red(gl_egl), 0.25f);
+  auto egl2 = create_headless(Backend::Egl, &error);
+  ASSERT_NE(egl2, nullptr) << error;
+  const Gl gl_egl2 = load_gl(*egl2);
+  EXPECT_EQ(clear_red(gl_egl2), 0.0f);  // a fresh context's default clear colour
+  egl->make_current();
+  EXPECT_EQ(clear_red(gl_egl), 0.25f);
+}
+
+// Destroying a context that its own API still thinks is current must not take the GL dispatch
+// away from the context that really is current.
+TEST(ContextHeadless, DestroyingTheOtherBackendKeepsTheCurrentOneWorking) {
+  std::string error;
+  {
+    auto egl = create_headless(Backend::Egl, &error);
+    ASSERT_NE(egl, nullptr) << error;
+    auto osmesa = create_headless(Backend::OsMesa, &error);
+    ASSERT_NE(osmesa, nullptr) << error;
+    egl->make_current();
+    const Gl gl = load_gl(*egl);
+    gl.ClearColor(0.25f, 0, 0, 0);
+    osmesa.reset();
+    EXPECT_EQ(clear_red(gl), 0.25f);
+    expect_all_pixels(clear_fbo_and_read(gl, 2, 2, kClear), kClearBytes);
+  }
+  {
+    auto osmesa = create_headless(Backend::OsMesa, &error);
+    ASSERT_NE(osmesa, nullptr) << error;
+    auto egl = create_headless(Backend::Egl, &error);
+    ASSERT_NE(egl, nullptr) << error;
+    osmesa->make_current();
+    const Gl gl = load_gl(*osmesa);
+    gl.ClearColor(0.5f, 0, 0, 0);
+    egl.reset();
+    EXPECT_EQ(clear_red(gl), 0.5f);
+    expect_all_pixels(clear_fbo_and_read(gl, 2, 2, kClear), kClearBytes);
+  }
 }
 
 }  // namespace
