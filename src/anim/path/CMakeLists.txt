@@ -1,1 +1,9 @@
-# glskin_anim_path: path animation (to be written)
+# glskin_anim_path: an object moving along a curve, its frames and orientation (math only, no GL,
+# independent of the rest of anim).
+add_library(glskin_anim_path STATIC
+  frame.cpp
+  frames.cpp
+  path_animation.cpp
+  torus_knot.cpp
+)
+target_link_libraries(glskin_anim_path PUBLIC glskin_math)
