@@ -4,6 +4,7 @@ add_library(glskin_math STATIC
   bezier.cpp
   bezier_spline.cpp
   bspline.cpp
+  dual_quat.cpp
   curve.cpp
   easing.cpp
   euler.cpp
