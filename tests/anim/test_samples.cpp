@@ -117,11 +117,12 @@ TEST_F(InterpolationTest, LinearRotation) {
 }
 
 TEST_F(InterpolationTest, CubicSplineRotation) {
-  // t = 0.2 in [0, 0.41666666]: v0 = (0,0,0,1), b0 = a1 = (0,0,-0.0478909,0.9988527),
-  // v1 = (0,0,-0.3826835,0.9238796); the power-basis cubic in double, normalized.
+  // t = 0.2 in [0, 0.41666666]: v0 = (0,0,0,1), out-tangent b0 = (0,0,0,1), in-tangent
+  // a1 = (0,0,-0.0478909,0.9988527), v1 = (0,0,-0.3826835,0.9238796); the power-basis cubic in
+  // double, normalized.
   anim::Evaluator ev(asset);
   const glm::quat q = ev.evaluate(animation("CubicSpline Rotation"), 0.2f).local[6].rotation;
-  expect_rotation(q, glm::quat(0.983147691f, 0.0f, 0.0f, -0.182813067f));
+  expect_rotation(q, glm::quat(0.983619272f, 0.0f, 0.0f, -0.180258501f));
 }
 
 // Every sample with animations: every time evaluates to finite matrices of the expected counts.
