@@ -96,6 +96,13 @@ glm::vec3 ArcLengthTable::unit_tangent_at_arc_length(double s) const {
   return glm::normalize(curve_.derivative(parameter_at(s)));
 }
 
+std::vector<float> ArcLengthTable::parameters_at_equal_arc_length(int count) const {
+  count = std::max(count, 2);
+  std::vector<float> u(count);
+  for (int i = 0; i < count; ++i) u[i] = parameter_at(length() * i / (count - 1));
+  return u;
+}
+
 float ArcLengthTable::parameter_at_time(float t, const VelocityCurve& velocity) const {
   return parameter_at(static_cast<double>(velocity.distance(t)) * length());
 }

@@ -38,6 +38,9 @@ class ArcLengthTable {
   glm::vec3 position_at_arc_length(double s) const;
   glm::vec3 unit_tangent_at_arc_length(double s) const;
 
+  // count >= 2 parameters u(s) at equal arc-length steps from 0 to L: for evenly spaced polylines and frames.
+  std::vector<float> parameters_at_equal_arc_length(int count) const;
+
   // r_time(t) = r(u(V(t) · L)) for normalized time t in [0,1]: the speed along the curve follows the
   // velocity curve.
   glm::vec3 position_at_time(float t, const VelocityCurve& velocity) const;

@@ -1,5 +1,7 @@
 #include "math/bezier.hpp"
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 
 namespace glskin::math {
@@ -22,12 +24,28 @@ glm::vec3 bezier_bernstein(std::span<const glm::vec3> points, float t) {
   return r;
 }
 
+namespace {
+
+// Control polygons up to this size are worked on the stack, so evaluating a curve allocates nothing.
+constexpr std::size_t kStackPoints = 16;
+
+// de Casteljau on b[0..n): level k replaces b_i by (1-t) b_i + t b_{i+1}; after n-1 levels b_0 is the point.
+glm::vec3 de_casteljau_in_place(glm::vec3* b, std::size_t n, float t) {
+  for (std::size_t level = 1; level < n; ++level)
+    for (std::size_t i = 0; i + level < n; ++i) b[i] = (1.0f - t) * b[i] + t * b[i + 1];
+  return b[0];
+}
+
+}  // namespace
+
 glm::vec3 bezier_de_casteljau(std::span<const glm::vec3> points, float t) {
+  if (points.size() <= kStackPoints) {
+    std::array<glm::vec3, kStackPoints> b;
+    std::copy(points.begin(), points.end(), b.begin());
+    return de_casteljau_in_place(b.data(), points.size(), t);
+  }
   std::vector<glm::vec3> b(points.begin(), points.end());
-  // Level k replaces b_i by (1-t) b_i + t b_{i+1}; after n levels b_0 is the point.
-  for (std::size_t level = 1; level < b.size(); ++level)
-    for (std::size_t i = 0; i + level < b.size(); ++i) b[i] = (1.0f - t) * b[i] + t * b[i + 1];
-  return b.front();
+  return de_casteljau_in_place(b.data(), b.size(), t);
 }
 
 std::vector<glm::vec3> bezier_derivative_points(std::span<const glm::vec3> points) {
@@ -39,7 +57,14 @@ std::vector<glm::vec3> bezier_derivative_points(std::span<const glm::vec3> point
 
 glm::vec3 bezier_derivative(std::span<const glm::vec3> points, float t) {
   if (points.size() < 2) return glm::vec3(0.0f);
-  return bezier_de_casteljau(bezier_derivative_points(points), t);
+  const std::size_t n = points.size() - 1;
+  if (n <= kStackPoints) {
+    std::array<glm::vec3, kStackPoints> d;
+    for (std::size_t i = 0; i < n; ++i) d[i] = static_cast<float>(n) * (points[i + 1] - points[i]);
+    return de_casteljau_in_place(d.data(), n, t);
+  }
+  std::vector<glm::vec3> d = bezier_derivative_points(points);
+  return de_casteljau_in_place(d.data(), d.size(), t);
 }
 
 }  // namespace glskin::math

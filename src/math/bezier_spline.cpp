@@ -40,8 +40,9 @@ glm::vec3 spline_derivative(const CubicBezierSpline& spline, float u) {
 
 glm::vec3 spline_second_derivative(const CubicBezierSpline& spline, float u) {
   float t = 0.0f;
-  const auto first = bezier_derivative_points(locate(spline, u, t));
-  return bezier_derivative(first, t);
+  const auto p = locate(spline, u, t);
+  // Cubic: r'' = 6 ((1-t)(P0 - 2 P1 + P2) + t (P1 - 2 P2 + P3)).
+  return 6.0f * ((1.0f - t) * (p[0] - 2.0f * p[1] + p[2]) + t * (p[1] - 2.0f * p[2] + p[3]));
 }
 
 Curve to_curve(const CubicBezierSpline& spline) {

@@ -1,6 +1,7 @@
 #include "math/quaternion.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 #include <glm/geometric.hpp>
@@ -180,10 +181,20 @@ glm::quat SquadSpline::evaluate(float u) const {
 }
 
 glm::quat spherical_bezier(std::span<const glm::quat> controls, float t) {
-  std::vector<glm::quat> b(controls.begin(), controls.end());
-  for (std::size_t level = 1; level < b.size(); ++level)
-    for (std::size_t i = 0; i + level < b.size(); ++i) b[i] = slerp(b[i], b[i + 1], t);
-  return b.front();
+  // Stack storage for the usual small degrees, so evaluation allocates nothing.
+  std::array<glm::quat, 16> small;
+  std::vector<glm::quat> large;
+  glm::quat* b = small.data();
+  if (controls.size() > small.size()) {
+    large.assign(controls.begin(), controls.end());
+    b = large.data();
+  } else {
+    std::copy(controls.begin(), controls.end(), small.begin());
+  }
+  const std::size_t n = controls.size();
+  for (std::size_t level = 1; level < n; ++level)
+    for (std::size_t i = 0; i + level < n; ++i) b[i] = slerp(b[i], b[i + 1], t);
+  return b[0];
 }
 
 }  // namespace glskin::math

@@ -115,6 +115,16 @@ TEST(ArcLength, ConstantSpeedCurveHasUnitSpeed) {
   EXPECT_GT(hi / lo, 3.0);  // the test curve is really non-uniform
 }
 
+TEST(ArcLength, EqualArcLengthParameters) {
+  const ArcLengthTable t(test_spline(), 64);
+  const auto u = t.parameters_at_equal_arc_length(11);
+  ASSERT_EQ(u.size(), 11u);
+  EXPECT_EQ(u.front(), 0.0f);
+  EXPECT_NEAR(u.back(), 2.0f, 1e-6f);
+  for (std::size_t i = 0; i < u.size(); ++i)
+    EXPECT_NEAR(t.arc_length(u[i]), t.length() * i / 10.0, 1e-5 * t.length());
+}
+
 TEST(ArcLength, TimeControlledFollowsTheVelocityCurve) {
   const ArcLengthTable t(test_spline(), 64);
   const VelocityCurve v(0.25f, 0.75f);
