@@ -3,6 +3,8 @@
 #include <stb_image.h>
 #include <stb_image_write.h>
 
+#include <cerrno>
+#include <cstring>
 #include <memory>
 
 namespace glskin::image {
@@ -13,8 +15,9 @@ std::string write_png(const std::string& path, const Image& img) {
            std::to_string(img.width) + "x" + std::to_string(img.height) + " RGBA image";
   }
   if (img.width == 0 || img.height == 0) return path + ": cannot write PNG: the image is empty";
+  errno = 0;  // stb reports only failure; fopen's errno says why
   if (!stbi_write_png(path.c_str(), img.width, img.height, 4, img.rgba.data(), img.width * 4)) {
-    return path + ": cannot write PNG (the file could not be opened or written)";
+    return path + ": cannot write PNG: " + (errno ? std::strerror(errno) : "stb_image_write failed");
   }
   return "";
 }

@@ -122,7 +122,9 @@ TEST(ImagePng, EmptyFileIsAnError) {
 }
 
 TEST(ImagePng, WriteErrors) {
-  EXPECT_NE(write_png("/nonexistent-dir/glskin/out.png", pattern(2, 2)), "");
+  const std::string no_dir = write_png("/nonexistent-dir/glskin/out.png", pattern(2, 2));
+  EXPECT_NE(no_dir.find("/nonexistent-dir/glskin/out.png"), std::string::npos) << no_dir;
+  EXPECT_NE(no_dir.find("No such file or directory"), std::string::npos) << no_dir;
   Image short_data{2, 2, std::vector<uint8_t>(15)};
   const std::string path = temp_path("never.png");
   const std::string error = write_png(path, short_data);
