@@ -67,4 +67,12 @@ glm::vec3 bezier_derivative(std::span<const glm::vec3> points, float t) {
   return de_casteljau_in_place(d.data(), d.size(), t);
 }
 
+Curve bezier_curve(std::vector<glm::vec3> points) {
+  // r'' is the derivative curve's derivative: its control points are computed once here.
+  std::vector<glm::vec3> first = bezier_derivative_points(points);
+  return Curve{[points](float t) { return bezier_de_casteljau(points, t); },
+               [points](float t) { return bezier_derivative(points, t); },
+               [first](float t) { return bezier_derivative(first, t); }, 0.0f, 1.0f};
+}
+
 }  // namespace glskin::math

@@ -5,6 +5,8 @@
 
 #include <glm/vec3.hpp>
 
+#include "math/curve.hpp"
+
 namespace glskin::math {
 
 // Binomial coefficient C(n, k).
@@ -24,5 +26,8 @@ std::vector<glm::vec3> bezier_derivative_points(std::span<const glm::vec3> point
 
 // r'(t); zero for a single point.
 glm::vec3 bezier_derivative(std::span<const glm::vec3> points, float t);
+
+// The Bézier curve as a Curve over t in [0, 1] (for arc length, frames and sampling).
+Curve bezier_curve(std::vector<glm::vec3> points);
 
 }  // namespace glskin::math

@@ -76,6 +76,15 @@ TEST(Bezier, DerivativeMatchesCentralDifference) {
   }
 }
 
+TEST(Bezier, AsCurveWithSecondDerivative) {
+  const Curve c = bezier_curve(kQuintic);
+  expect_near(c.position(0.4f), bezier_bernstein(kQuintic, 0.4f), 1e-5f);
+  // r''(0) = n (n-1) (P2 - 2 P1 + P0) = 20 (0, -5, 1).
+  expect_near(c.second_derivative(0.0f), {0, -100, 20}, 1e-3f);
+  const float h = 1e-3f;
+  expect_near(c.second_derivative(0.6f), (c.derivative(0.6f + h) - c.derivative(0.6f - h)) / (2 * h), 0.1f);
+}
+
 CubicBezierSpline three_segments() {
   // Joins at points 3 and 6.
   return CubicBezierSpline{{{0, 0, 0},

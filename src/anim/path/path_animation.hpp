@@ -34,7 +34,8 @@ class PathAnimation {
   void orient_towards(const glm::vec3& centre, const glm::vec3& up = {0.0f, 1.0f, 0.0f});
   void orient_towards(std::function<glm::vec3(float time)> centre_at_time,
                       const glm::vec3& up = {0.0f, 1.0f, 0.0f});
-  // times ascending (same count as orientations, at least one); key i holds at times[i].
+  // times ascending (same count as orientations, at least one); key i holds at times[i]. Between keys the
+  // squad spline runs at unit spacing per key interval, so it is C1 in time only for equally spaced times.
   void orient_by_keys(std::vector<float> times, std::vector<glm::quat> orientations);
 
   OrientationMode mode() const { return mode_; }
