@@ -1,12 +1,15 @@
 #version 330 core
 // Linear blend skinning (Magnenat-Thalmann et al. 1988): the vertex is moved by the weighted sum of
-// its 4 joints' palette matrices, palette[j] = world(joint j) * inverseBind(j) (glTF 2.0, 3.7.3).
+// its joints' palette matrices, palette[j] = world(joint j) * inverseBind(j) (glTF 2.0, 3.7.3):
+// 4 influences from JOINTS_0/WEIGHTS_0, 4 more from JOINTS_1/WEIGHTS_1 when the mesh has them.
 
 layout(location = 0) in vec3 a_position;
 layout(location = 1) in vec3 a_normal;
 layout(location = 2) in vec2 a_texcoord0;
 layout(location = 3) in uvec4 a_joints0;
 layout(location = 4) in vec4 a_weights0;
+layout(location = 5) in uvec4 a_joints1;
+layout(location = 6) in vec4 a_weights1;
 
 uniform mat4 u_view_projection;
 // Unskinned: the node's world matrix and its inverse transpose. Skinned meshes ignore the mesh
@@ -14,6 +17,7 @@ uniform mat4 u_view_projection;
 uniform mat4 u_model;
 uniform mat3 u_normal_matrix;
 uniform bool u_skinned;
+uniform bool u_eight_influences;  // JOINTS_1 present: absent integer attributes read undefined values
 // The joint palette: 4 RGBA32F texels per mat4 column by column, so ~16M texels allow far more
 // joints than a uniform block's 16 KB minimum (256 matrices).
 uniform samplerBuffer u_palette;
@@ -34,6 +38,10 @@ void main() {
   if (u_skinned) {
     model = a_weights0.x * palette_matrix(a_joints0.x) + a_weights0.y * palette_matrix(a_joints0.y) +
             a_weights0.z * palette_matrix(a_joints0.z) + a_weights0.w * palette_matrix(a_joints0.w);
+    if (u_eight_influences) {
+      model += a_weights1.x * palette_matrix(a_joints1.x) + a_weights1.y * palette_matrix(a_joints1.y) +
+               a_weights1.z * palette_matrix(a_joints1.z) + a_weights1.w * palette_matrix(a_joints1.w);
+    }
     // Normals transform by the inverse transpose, which keeps them outward under mirroring too.
     normal_matrix = transpose(inverse(mat3(model)));
   }

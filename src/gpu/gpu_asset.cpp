@@ -125,6 +125,8 @@ scene::Primitive with_flat_normals(const scene::Primitive& primitive) {
       append_if(primitive.texcoords0, index, out.texcoords0);
       append_if(primitive.joints0, index, out.joints0);
       append_if(primitive.weights0, index, out.weights0);
+      append_if(primitive.joints1, index, out.joints1);
+      append_if(primitive.weights1, index, out.weights1);
     }
   }
   return out;
@@ -137,11 +139,16 @@ std::string upload_primitive(const GlApi& gl, const scene::Primitive& source, co
   for (const std::string& error : {check_size(source.normals.size(), n, "NORMAL", where),
                                    check_size(source.texcoords0.size(), n, "TEXCOORD_0", where),
                                    check_size(source.joints0.size(), n, "JOINTS_0", where),
-                                   check_size(source.weights0.size(), n, "WEIGHTS_0", where)}) {
+                                   check_size(source.weights0.size(), n, "WEIGHTS_0", where),
+                                   check_size(source.joints1.size(), n, "JOINTS_1", where),
+                                   check_size(source.weights1.size(), n, "WEIGHTS_1", where)}) {
     if (!error.empty()) return error;
   }
   if (source.joints0.empty() != source.weights0.empty())
     return where + ": JOINTS_0 without WEIGHTS_0 or back";
+  if (source.joints1.empty() != source.weights1.empty() ||
+      (!source.joints1.empty() && source.joints0.empty()))
+    return where + ": JOINTS_1 and WEIGHTS_1 need each other and JOINTS_0";
   for (size_t i = 0; i < source.indices.size(); ++i) {
     if (source.indices[i] >= n) {
       return where + ": index " + std::to_string(i) + " is " + std::to_string(source.indices[i]) +
@@ -156,7 +163,10 @@ std::string upload_primitive(const GlApi& gl, const scene::Primitive& source, co
   const size_t texcoords_bytes = primitive.texcoords0.size() * sizeof(glm::vec2);
   const size_t joints_bytes = primitive.joints0.size() * sizeof(glm::u16vec4);
   const size_t weights_bytes = primitive.weights0.size() * sizeof(glm::vec4);
-  const size_t total = positions_bytes + normals_bytes + texcoords_bytes + joints_bytes + weights_bytes;
+  const size_t joints1_bytes = primitive.joints1.size() * sizeof(glm::u16vec4);
+  const size_t weights1_bytes = primitive.weights1.size() * sizeof(glm::vec4);
+  const size_t total = positions_bytes + normals_bytes + texcoords_bytes + joints_bytes + weights_bytes +
+                       joints1_bytes + weights1_bytes;
 
   gl.GenVertexArrays(1, &out.vao);
   gl.BindVertexArray(out.vao);
@@ -192,6 +202,9 @@ std::string upload_primitive(const GlApi& gl, const scene::Primitive& source, co
   block(kJoints0Location, primitive.joints0.data(), joints_bytes, 4, GL_UNSIGNED_SHORT, true,
         glm::vec4(0.0f));
   block(kWeights0Location, primitive.weights0.data(), weights_bytes, 4, GL_FLOAT, false, glm::vec4(0.0f));
+  block(kJoints1Location, primitive.joints1.data(), joints1_bytes, 4, GL_UNSIGNED_SHORT, true,
+        glm::vec4(0.0f));
+  block(kWeights1Location, primitive.weights1.data(), weights1_bytes, 4, GL_FLOAT, false, glm::vec4(0.0f));
 
   if (!primitive.indices.empty()) {
     gl.GenBuffers(1, &out.index_buffer);
@@ -208,6 +221,7 @@ std::string upload_primitive(const GlApi& gl, const scene::Primitive& source, co
   gl.BindBuffer(GL_ARRAY_BUFFER, 0);
   out.mode = gl_mode(primitive.mode);
   out.has_joints = !primitive.joints0.empty();
+  out.has_joints1 = !primitive.joints1.empty();
   out.material = primitive.material;
   return "";
 }

@@ -21,6 +21,8 @@ enum AttributeLocation : GLuint {
   kTexcoord0Location = 2,
   kJoints0Location = 3,
   kWeights0Location = 4,
+  kJoints1Location = 5,
+  kWeights1Location = 6,
 };
 
 struct GpuPrimitive {
@@ -30,7 +32,8 @@ struct GpuPrimitive {
   GLenum mode = GL_TRIANGLES;
   GLsizei count = 0;  // indices when indexed, else vertices
   bool indexed = false;
-  bool has_joints = false;  // JOINTS_0 and WEIGHTS_0 present: skinnable
+  bool has_joints = false;   // JOINTS_0 and WEIGHTS_0 present: skinnable
+  bool has_joints1 = false;  // JOINTS_1 and WEIGHTS_1 too: 8 influences
   int material = -1;
 };
 

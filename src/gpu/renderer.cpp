@@ -34,6 +34,7 @@ std::string Renderer::build() {
   loc_.model = gl_.GetUniformLocation(program_, "u_model");
   loc_.normal_matrix = gl_.GetUniformLocation(program_, "u_normal_matrix");
   loc_.skinned = gl_.GetUniformLocation(program_, "u_skinned");
+  loc_.eight_influences = gl_.GetUniformLocation(program_, "u_eight_influences");
   loc_.palette = gl_.GetUniformLocation(program_, "u_palette");
   loc_.base_color_factor = gl_.GetUniformLocation(program_, "u_base_color_factor");
   loc_.base_color_texture = gl_.GetUniformLocation(program_, "u_base_color_texture");
@@ -99,7 +100,8 @@ std::string Renderer::draw(const scene::Asset& asset, int scene, const anim::Pos
   for (int node : nodes) draw_node(asset, node, pose, options, false);
   // Blended surfaces after the opaque ones, testing depth without writing it.
   gl_.Enable(GL_BLEND);
-  gl_.BlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+  // "over" for colour; alpha accumulates towards 1 so the image stays opaque over the background.
+  gl_.BlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
   gl_.DepthMask(GL_FALSE);
   for (int node : nodes) draw_node(asset, node, pose, options, true);
   gl_.DepthMask(GL_TRUE);
@@ -151,6 +153,7 @@ void Renderer::draw_node(const scene::Asset& asset, int node_index, const anim::
     const glm::mat3 normal_matrix = glm::transpose(glm::inverse(glm::mat3(world)));
     gl_.UniformMatrix3fv(loc_.normal_matrix, 1, GL_FALSE, glm::value_ptr(normal_matrix));
     gl_.Uniform1i(loc_.skinned, skinned ? 1 : 0);
+    gl_.Uniform1i(loc_.eight_influences, skinned && primitive.has_joints1 ? 1 : 0);
     gl_.Uniform4fv(loc_.base_color_factor, 1, glm::value_ptr(material.base_color_factor));
     gl_.Uniform1i(loc_.alpha_mode, static_cast<GLint>(material.alpha_mode));
     gl_.Uniform1f(loc_.alpha_cutoff, material.alpha_cutoff);

@@ -60,7 +60,8 @@ class Renderer {
   GLuint program_ = 0;
   GLuint white_texture_ = 0;
   struct Locations {
-    GLint view_projection = -1, model = -1, normal_matrix = -1, skinned = -1, palette = -1;
+    GLint view_projection = -1, model = -1, normal_matrix = -1, skinned = -1, eight_influences = -1,
+          palette = -1;
     GLint base_color_factor = -1, base_color_texture = -1, light_direction = -1, light_color = -1;
     GLint ambient_color = -1, alpha_mode = -1, alpha_cutoff = -1;
   } loc_;

@@ -67,6 +67,7 @@ std::string capture_skinned_positions(const GlApi& gl, const scene::Primitive& p
   gl.UniformMatrix3fv(gl.GetUniformLocation(program, "u_normal_matrix"), 1, GL_FALSE,
                       glm::value_ptr(normal_matrix));
   gl.Uniform1i(gl.GetUniformLocation(program, "u_skinned"), gpu.has_joints ? 1 : 0);
+  gl.Uniform1i(gl.GetUniformLocation(program, "u_eight_influences"), gpu.has_joints1 ? 1 : 0);
   gl.Uniform1i(gl.GetUniformLocation(program, "u_palette"), 0);
   gl.ActiveTexture(GL_TEXTURE0);
   gl.BindTexture(GL_TEXTURE_BUFFER, gpu_palette.texture);

@@ -13,10 +13,10 @@
 namespace glskin::gpu {
 
 // One output per vertex of `primitive` (indices ignored), in vertex order: palette-blended
-// (sum of w_i * palette[j_i]) * position, or `model` * position when the primitive has no joints.
-// `normals`, when given, receives the transformed (unnormalized) normals; a primitive without
-// normals gets zero normals here (flat normals need unshared vertices). Needs a current context;
-// returns "" or the reason. Builds and frees its own GL objects: a test tool, not a per-frame path.
+// (sum of w_i * palette[j_i] over JOINTS_0, and JOINTS_1 when present) * position, or `model` * position when
+// the primitive has no joints. `normals`, when given, receives the transformed (unnormalized) normals; a
+// primitive without normals gets zero normals here (flat normals need unshared vertices). Needs a current
+// context; returns "" or the reason. Builds and frees its own GL objects: a test tool, not a per-frame path.
 std::string capture_skinned_positions(const GlApi& gl, const scene::Primitive& primitive,
                                       const std::vector<glm::mat4>& palette, std::vector<glm::vec3>& out,
                                       std::vector<glm::vec3>* normals = nullptr,

@@ -36,7 +36,7 @@ std::string render_with(context::Backend backend, std::vector<uint8_t>& image, s
   return gl.GetError() == GL_NO_ERROR ? "" : "GL error";
 }
 
-TEST(Backends, EglAndOsMesaGiveTheSameBytes) {
+TEST(GpuBackends, EglAndOsMesaGiveTheSameBytes) {
   std::vector<uint8_t> egl, osmesa;
   std::string egl_renderer, osmesa_renderer;
   ASSERT_EQ(render_with(context::Backend::Egl, egl, egl_renderer), "");

@@ -12,7 +12,7 @@
 namespace glskin::gpu {
 namespace {
 
-TEST(Camera, ViewMapsEyeToOriginAndTargetToMinusZ) {
+TEST(GpuCamera, ViewMapsEyeToOriginAndTargetToMinusZ) {
   Camera camera;
   camera.eye = {1, 2, 5};
   camera.target = {1, 2, 1};
@@ -25,7 +25,7 @@ TEST(Camera, ViewMapsEyeToOriginAndTargetToMinusZ) {
   EXPECT_NEAR(target.z, -4.0f, 1e-6f);
 }
 
-TEST(Camera, ProjectionPutsNearAndFarAtClipMinusOneAndOne) {
+TEST(GpuCamera, ProjectionPutsNearAndFarAtClipMinusOneAndOne) {
   Camera camera;
   camera.z_near = 0.5f;
   camera.z_far = 20.0f;
@@ -74,13 +74,13 @@ void expect_frames(const glm::vec3& min, const glm::vec3& max, float aspect) {
   }
 }
 
-TEST(Camera, FrameBoundsFitsWideTallAndOffsetBoxes) {
+TEST(GpuCamera, FrameBoundsFitsWideTallAndOffsetBoxes) {
   expect_frames({-1, -1, -1}, {1, 1, 1}, 1.0f);
   expect_frames({-3, 0, -0.5f}, {3, 1, 0.5f}, 16.0f / 9.0f);
   expect_frames({10, 20, 30}, {10.5f, 24, 31}, 0.5f);  // tall box, portrait image: horizontal fov binds
 }
 
-TEST(Camera, FrameBoundsOfADegenerateBoxIsFinite) {
+TEST(GpuCamera, FrameBoundsOfADegenerateBoxIsFinite) {
   for (const Camera& camera :
        {frame_bounds({2, 2, 2}, {2, 2, 2}, 1.0f), frame_bounds({1, 1, 1}, {-1, -1, -1}, 1.0f),
         frame_bounds(glm::vec3(NAN), glm::vec3(NAN), 1.0f)}) {
@@ -91,7 +91,7 @@ TEST(Camera, FrameBoundsOfADegenerateBoxIsFinite) {
   }
 }
 
-TEST(FlatNormals, IndexedQuadBecomesTwoTrianglesFacingPlusZ) {
+TEST(GpuFlatNormals, IndexedQuadBecomesTwoTrianglesFacingPlusZ) {
   scene::Primitive quad;
   quad.positions = {{0, 0, 0}, {2, 0, 0}, {2, 2, 0}, {0, 2, 0}};
   quad.texcoords0 = {{0, 0}, {1, 0}, {1, 1}, {0, 1}};
@@ -108,7 +108,7 @@ TEST(FlatNormals, IndexedQuadBecomesTwoTrianglesFacingPlusZ) {
   }
 }
 
-TEST(FlatNormals, StripKeepsOrientationAndFanPivotsOnVertexZero) {
+TEST(GpuFlatNormals, StripKeepsOrientationAndFanPivotsOnVertexZero) {
   scene::Primitive strip;
   strip.mode = scene::PrimitiveMode::TriangleStrip;
   // A zig-zag strip in the z = 0 plane: both triangles face +Z once the odd one is reordered.
@@ -130,7 +130,7 @@ TEST(FlatNormals, StripKeepsOrientationAndFanPivotsOnVertexZero) {
   for (const glm::vec3& n : flat_fan.normals) EXPECT_EQ(n, glm::vec3(-1, 0, 0));
 }
 
-TEST(FlatNormals, LinesAndPrimitivesWithNormalsAreUnchanged) {
+TEST(GpuFlatNormals, LinesAndPrimitivesWithNormalsAreUnchanged) {
   scene::Primitive lines;
   lines.mode = scene::PrimitiveMode::Lines;
   lines.positions = {{0, 0, 0}, {1, 0, 0}};

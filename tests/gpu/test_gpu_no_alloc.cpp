@@ -34,7 +34,7 @@ void operator delete(void* p, std::size_t) noexcept {
 namespace glskin::gpu {
 namespace {
 
-TEST(NoAlloc, FramesAfterWarmUpAllocateNothing) {
+TEST(GpuNoAlloc, FramesAfterWarmUpAllocateNothing) {
   test::Gpu& g = test::gpu();
   ASSERT_EQ(g.error, "");
   const scene::Asset asset = test::two_joint_tube();

@@ -84,7 +84,7 @@ Rgba lit(glm::vec3 base, float diffuse = 1.0f) {
   return near(got, {-9, -9, -9, -9});
 }
 
-class Render : public ::testing::Test {
+class GpuRender : public ::testing::Test {
  protected:
   void SetUp() override {
     ASSERT_EQ(test::gpu().error, "");
@@ -105,7 +105,7 @@ class Render : public ::testing::Test {
   }
 };
 
-TEST_F(Render, LoadsTheGlApiOnARealContext) {
+TEST_F(GpuRender, LoadsTheGlApiOnARealContext) {
   const GlApi& api = gl();
   EXPECT_GE(api.major_version * 10 + api.minor_version, 33);
   EXPECT_NE(api.Clear, nullptr);
@@ -117,7 +117,7 @@ TEST_F(Render, LoadsTheGlApiOnARealContext) {
   EXPECT_NE(too_new.find("99.0"), std::string::npos) << too_new;
 }
 
-TEST_F(Render, QuadHasBackgroundLitColourAndSilhouette) {
+TEST_F(GpuRender, QuadHasBackgroundLitColourAndSilhouette) {
   const scene::Asset asset = test::single_node_asset(test::quad(), material(kBase));
   const std::vector<uint8_t> image = render(asset, test::pose_with_world(asset, glm::mat4(1.0f)));
   ASSERT_EQ(image.size(), static_cast<size_t>(kSize * kSize * 4));
@@ -144,7 +144,7 @@ TEST_F(Render, QuadHasBackgroundLitColourAndSilhouette) {
   EXPECT_EQ(empty, kSize * kSize - 26 * 26);
 }
 
-TEST_F(Render, BackFaceIsCulledUnlessDoubleSided) {
+TEST_F(GpuRender, BackFaceIsCulledUnlessDoubleSided) {
   scene::Asset asset = test::single_node_asset(test::quad(), material(kBase));
   const glm::mat4 turned = glm::rotate(glm::mat4(1.0f), glm::radians(180.0f), glm::vec3(0, 1, 0));
   const std::vector<uint8_t> culled = render(asset, test::pose_with_world(asset, turned));
@@ -156,7 +156,7 @@ TEST_F(Render, BackFaceIsCulledUnlessDoubleSided) {
   EXPECT_TRUE(near(pixel(shown, kSize, 32, 32), lit(kBase)));
 }
 
-TEST_F(Render, MirroredWorldMatrixStaysVisibleWithCulling) {
+TEST_F(GpuRender, MirroredWorldMatrixStaysVisibleWithCulling) {
   const scene::Asset asset = test::single_node_asset(test::quad(), material(kBase));
   const glm::mat4 mirror = glm::scale(glm::mat4(1.0f), glm::vec3(-1, 1, 1));
   RenderOptions o = options();
@@ -186,7 +186,7 @@ scene::Asset skinned_quad() {
   return asset;
 }
 
-TEST_F(Render, SkinnedQuadFollowsThePaletteNotTheMeshNode) {
+TEST_F(GpuRender, SkinnedQuadFollowsThePaletteNotTheMeshNode) {
   const scene::Asset asset = skinned_quad();
   anim::Pose pose = test::pose_with_world(asset, glm::translate(glm::mat4(1.0f), glm::vec3(100, 0, 0)));
   pose.palettes[0] = {glm::mat4(1.0f), glm::translate(glm::mat4(1.0f), glm::vec3(1, 0, 0))};
@@ -202,7 +202,7 @@ TEST_F(Render, SkinnedQuadFollowsThePaletteNotTheMeshNode) {
   }
 }
 
-TEST_F(Render, PaletteMirrorStaysVisibleWithCulling) {
+TEST_F(GpuRender, PaletteMirrorStaysVisibleWithCulling) {
   const scene::Asset asset = skinned_quad();
   anim::Pose pose = test::pose_with_world(asset, glm::mat4(1.0f));
   const glm::mat4 mirror = glm::scale(glm::mat4(1.0f), glm::vec3(-1, 1, 1));
@@ -211,7 +211,7 @@ TEST_F(Render, PaletteMirrorStaysVisibleWithCulling) {
   EXPECT_TRUE(near(pixel(image, kSize, 32, 32), lit(kBase)));
 }
 
-TEST_F(Render, SamplesA2x2SrgbTextureInLinearSpace) {
+TEST_F(GpuRender, SamplesA2x2SrgbTextureInLinearSpace) {
   scene::Asset asset = test::single_node_asset(test::quad(), material(glm::vec4(1.0f)));
   // Rows top to bottom: (red-ish, green-ish) over (blue-ish, grey).
   const uint8_t texels[4][4] = {
@@ -242,7 +242,7 @@ TEST_F(Render, SamplesA2x2SrgbTextureInLinearSpace) {
   }
 }
 
-TEST_F(Render, DebugPointsDrawOnTopOrBehindByDepth) {
+TEST_F(GpuRender, DebugPointsDrawOnTopOrBehindByDepth) {
   const scene::Asset asset = test::single_node_asset(test::quad(), material(kBase));
   const anim::Pose pose = test::pose_with_world(asset, glm::mat4(1.0f));
   Renderer renderer(gl());
@@ -268,7 +268,7 @@ TEST_F(Render, DebugPointsDrawOnTopOrBehindByDepth) {
   EXPECT_EQ(gl().GetError(), static_cast<GLenum>(GL_NO_ERROR));
 }
 
-TEST_F(Render, BadInputIsAnError) {
+TEST_F(GpuRender, BadInputIsAnError) {
   Renderer renderer(gl());
   const scene::Asset good = test::single_node_asset(test::quad(), material(kBase));
   EXPECT_EQ(renderer.draw(good, 0, test::pose_with_world(good, glm::mat4(1.0f)), front_camera(), options()),
@@ -296,9 +296,52 @@ TEST_F(Render, BadInputIsAnError) {
   EXPECT_TRUE(exact(pixel(image, kSize, 32, 32), kBackgroundRgba));
 }
 
+TEST_F(GpuRender, LinesWithoutNormalsDrawUnlitBaseColour) {
+  scene::Primitive line;
+  line.mode = scene::PrimitiveMode::Lines;
+  // At the centre of pixel row 40: y_ndc = 1 - 40.5 / 32.
+  const float y = static_cast<float>((1.0 - 40.5 / 32.0) * 3.0 * std::tan(glm::radians(22.5)));
+  line.positions = {{-0.5f, y, 0.0f}, {0.5f, y, 0.0f}};
+  const scene::Asset asset = test::single_node_asset(line, material(kBase));
+  const std::vector<uint8_t> image = render(asset, test::pose_with_world(asset, glm::mat4(1.0f)));
+  const Rgba unlit{srgb_byte(kBase.r), srgb_byte(kBase.g), srgb_byte(kBase.b), 255};
+  for (int x = 20; x <= 43; ++x) EXPECT_TRUE(near(pixel(image, kSize, x, 40), unlit)) << x;
+  EXPECT_TRUE(exact(pixel(image, kSize, 32, 38), kBackgroundRgba));
+  EXPECT_TRUE(exact(pixel(image, kSize, 32, 42), kBackgroundRgba));
+  EXPECT_TRUE(exact(pixel(image, kSize, 17, 40), kBackgroundRgba));
+}
+
+TEST_F(GpuRender, FanWithoutNormalsGetsAFlatNormal) {
+  scene::Primitive fan;
+  fan.mode = scene::PrimitiveMode::TriangleFan;
+  fan.positions = {{-0.5f, -0.5f, 0}, {0.5f, -0.5f, 0}, {0.5f, 0.5f, 0}, {-0.5f, 0.5f, 0}};
+  const scene::Asset asset = test::single_node_asset(fan, material(kBase));
+  const std::vector<uint8_t> image = render(asset, test::pose_with_world(asset, glm::mat4(1.0f)));
+  for (int xy : {21, 32, 42}) EXPECT_TRUE(near(pixel(image, kSize, xy, xy), lit(kBase))) << xy;
+  EXPECT_TRUE(exact(pixel(image, kSize, 10, 32), kBackgroundRgba));
+}
+
+TEST_F(GpuRender, AlphaMaskCutsAndBlendMixesOverTheBackground) {
+  scene::Asset asset = test::single_node_asset(test::quad(), material(glm::vec4(glm::vec3(kBase), 0.3f)));
+  asset.materials[0].alpha_mode = scene::AlphaMode::Mask;
+  asset.materials[0].alpha_cutoff = 0.5f;
+  const anim::Pose pose = test::pose_with_world(asset, glm::mat4(1.0f));
+  EXPECT_TRUE(exact(pixel(render(asset, pose), kSize, 32, 32), kBackgroundRgba));  // 0.3 < 0.5: cut
+  asset.materials[0].base_color_factor.a = 0.7f;
+  EXPECT_TRUE(near(pixel(render(asset, pose), kSize, 32, 32), lit(kBase)));  // kept, and opaque
+
+  asset.materials[0].alpha_mode = scene::AlphaMode::Blend;
+  asset.materials[0].base_color_factor.a = 0.5f;
+  // Blending mixes the stored (sRGB) bytes: 0.5 lit + 0.5 background, alpha 0.5 + 0.5 x 1 = 1.
+  const Rgba l = lit(kBase);
+  const Rgba want{(l.r + kBackgroundRgba.r + 1) / 2, (l.g + kBackgroundRgba.g + 1) / 2,
+                  (l.b + kBackgroundRgba.b + 1) / 2, 255};
+  EXPECT_TRUE(near(pixel(render(asset, pose), kSize, 32, 32), want));
+}
+
 // The picture to look at: a bent two-joint tube, framed by frame_bounds, with its skeleton on top.
 // Written to the build folder as gpu_two_joint_tube.png.
-TEST_F(Render, BentTubeWithSkeletonOverlay) {
+TEST_F(GpuRender, BentTubeWithSkeletonOverlay) {
   const scene::Asset asset = test::two_joint_tube();
   const anim::Pose pose = test::bent_pose(asset, 50.0f);
   // Bounds of the skinned vertices (CPU formula), for the automatic camera.

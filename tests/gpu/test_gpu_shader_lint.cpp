@@ -24,7 +24,7 @@ int lint(const fs::path& path, std::string& log) {
   return status;
 }
 
-class ShaderLint : public ::testing::Test {
+class GpuShaderLint : public ::testing::Test {
  protected:
   void SetUp() override {
     ASSERT_NE(std::string(GLSKIN_GLSLANG_VALIDATOR).find("glslangValidator"), std::string::npos)
@@ -33,7 +33,7 @@ class ShaderLint : public ::testing::Test {
   }
 };
 
-TEST_F(ShaderLint, EveryShaderFileValidates) {
+TEST_F(GpuShaderLint, EveryShaderFileValidates) {
   std::vector<fs::path> files;
   for (const auto& entry : fs::directory_iterator(GLSKIN_SHADER_DIR)) {
     if (entry.is_regular_file()) files.push_back(entry.path());
@@ -50,7 +50,7 @@ TEST_F(ShaderLint, EveryShaderFileValidates) {
   }
 }
 
-TEST_F(ShaderLint, RejectsABrokenShader) {
+TEST_F(GpuShaderLint, RejectsABrokenShader) {
   const fs::path broken = fs::path(GLSKIN_LINT_SCRATCH) / "broken.frag";
   std::ofstream(broken) << "#version 330 core\nout vec4 c;\nvoid main() { c = undefined_name; }\n";
   std::string log;

@@ -12,7 +12,7 @@
 namespace glskin::gpu {
 namespace {
 
-class SkinCapture : public ::testing::Test {
+class GpuSkinCapture : public ::testing::Test {
  protected:
   void SetUp() override {
     ASSERT_EQ(test::gpu().error, "");
@@ -62,7 +62,7 @@ scene::Primitive four_influence_primitive() {
   return p;
 }
 
-TEST_F(SkinCapture, FourInfluencesMatchTheCpuFormula) {
+TEST_F(GpuSkinCapture, FourInfluencesMatchTheCpuFormula) {
   const scene::Primitive p = four_influence_primitive();
   const std::vector<glm::mat4> joints = palette();
   std::vector<glm::vec3> positions, normals;
@@ -82,7 +82,7 @@ TEST_F(SkinCapture, FourInfluencesMatchTheCpuFormula) {
   }
 }
 
-TEST_F(SkinCapture, IndicesAreIgnoredAndEveryVertexIsCapturedInOrder) {
+TEST_F(GpuSkinCapture, IndicesAreIgnoredAndEveryVertexIsCapturedInOrder) {
   scene::Primitive p = four_influence_primitive();
   p.indices = {0, 0, 0};
   const std::vector<glm::mat4> joints = palette();
@@ -93,7 +93,7 @@ TEST_F(SkinCapture, IndicesAreIgnoredAndEveryVertexIsCapturedInOrder) {
                glm::vec3(blended(joints, p.joints0[7], p.weights0[7]) * glm::vec4(p.positions[7], 1)), 7);
 }
 
-TEST_F(SkinCapture, PaletteBeyondAUniformBlockReachesJoint1500) {
+TEST_F(GpuSkinCapture, PaletteBeyondAUniformBlockReachesJoint1500) {
   // 2000 joints = 128 000 bytes: 8x a uniform block's guaranteed 16 KB.
   std::vector<glm::mat4> joints(2000, glm::mat4(1.0f));
   joints[1500] = glm::translate(glm::mat4(1.0f), glm::vec3(10, 20, 30));
@@ -110,7 +110,7 @@ TEST_F(SkinCapture, PaletteBeyondAUniformBlockReachesJoint1500) {
   expect_close(positions[1], {7, 14, 21}, 1);
 }
 
-TEST_F(SkinCapture, UnskinnedPrimitiveUsesTheModelMatrix) {
+TEST_F(GpuSkinCapture, UnskinnedPrimitiveUsesTheModelMatrix) {
   scene::Primitive p;
   p.positions = {{1, 0, 0}, {0, 1, 0}};
   p.normals = {{1, 0, 0}, {0, 1, 0}};
@@ -125,7 +125,26 @@ TEST_F(SkinCapture, UnskinnedPrimitiveUsesTheModelMatrix) {
   expect_close(normals[1], {0, 0.25f, 0}, 1);
 }
 
-TEST_F(SkinCapture, MismatchedAttributesAreAnError) {
+TEST_F(GpuSkinCapture, JointsOneAddFourMoreInfluences) {
+  scene::Primitive p = four_influence_primitive();
+  const std::vector<glm::mat4> joints = palette();
+  for (size_t v = 0; v < p.positions.size(); ++v) {
+    // Halve the first set and give the other half to JOINTS_1 (reversed joint order).
+    p.weights0[v] *= 0.5f;
+    p.joints1.emplace_back(p.joints0[v].w, p.joints0[v].z, (v + 4) % 5, p.joints0[v].x);
+    p.weights1.emplace_back(0.1f, 0.2f, 0.15f, 0.05f);
+  }
+  std::vector<glm::vec3> positions;
+  ASSERT_EQ(capture_skinned_positions(gl(), p, joints, positions), "");
+  ASSERT_EQ(positions.size(), p.positions.size());
+  for (size_t v = 0; v < p.positions.size(); ++v) {
+    const glm::mat4 m =
+        blended(joints, p.joints0[v], p.weights0[v]) + blended(joints, p.joints1[v], p.weights1[v]);
+    expect_close(positions[v], glm::vec3(m * glm::vec4(p.positions[v], 1.0f)), v);
+  }
+}
+
+TEST_F(GpuSkinCapture, MismatchedAttributesAreAnError) {
   scene::Primitive p = four_influence_primitive();
   p.weights0.pop_back();
   std::vector<glm::vec3> positions;
