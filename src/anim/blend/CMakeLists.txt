@@ -1,1 +1,15 @@
-# glskin_anim_blend: playback and blending (to be written)
+# glskin_anim_blend: playback state, local-pose sampling, blending (N-way, cross-fade, additive,
+# masked), root motion, and the world/palette pass on a blended pose (no GL).
+add_library(glskin_anim_blend STATIC
+  additive.cpp
+  blend.cpp
+  blend_evaluator.cpp
+  blend_options.cpp
+  crossfade.cpp
+  finish_pose.cpp
+  local_sampler.cpp
+  mask.cpp
+  playback.cpp
+  root_motion.cpp
+)
+target_link_libraries(glskin_anim_blend PUBLIC glskin_anim glskin_scene)

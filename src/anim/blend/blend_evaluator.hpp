@@ -1,0 +1,59 @@
+// Everything the blending options ask for, at one time: the thin end the CLI calls.
+#pragma once
+
+#include "anim/blend/blend.hpp"
+#include "anim/blend/blend_options.hpp"
+#include "anim/blend/local_sampler.hpp"
+#include "anim/blend/root_motion.hpp"
+#include "anim/pose.hpp"
+#include "scene/asset.hpp"
+
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace glskin::anim {
+
+// Turns BlendOptions and a time into a Pose: samples each layer (every clip loops: time wraps at its
+// duration), blends, cross-fades, lays the masked or additive layer on, moves the root by its
+// accumulated ground-plane motion, then finish_pose(). Times are the caller's clock in seconds,
+// unwrapped (with --root-motion, time 2·D must be a loop further on than time D).
+//
+// Root motion: each layer is sampled in place (RootMotion::remove) and the character's motion is
+// the layers' motions mixed by their weights at the root: exact for one clip and for constant weights
+// (the mix of the clips' F(t)); during a cross-fade the weighted per-step moves are composed in steps
+// of at most 1/120 s over the fade window, so evaluate(t) stays a pure function of t.
+//
+// The asset (compute_hierarchy done) must outlive this object. init() allocates; evaluate() does not.
+class BlendEvaluator {
+ public:
+  std::string init(const scene::Asset& asset, const BlendOptions& options);
+  const Pose& evaluate(float time);
+  const Pose& pose() const { return pose_; }
+  const PlanarMotion& character() const { return character_; }  // root motion at the last evaluate
+
+ private:
+  struct Layer {
+    std::unique_ptr<LocalSampler> sampler;
+    RootMotion motion;
+    std::vector<scene::Transform> local;
+    float duration = 0.0f;
+    float weight = 0.0f;  // as given (blend layers), or set per evaluate (cross-fade)
+    float time = 0.0f;    // unwrapped clip time at this evaluate
+  };
+  void sample_layer(Layer& layer);
+  PlanarMotion crossfade_motion(float time);
+
+  const scene::Asset* asset_ = nullptr;
+  BlendOptions options_;
+  std::vector<Layer> layers_;  // the base layers: one clip, the --blend clips, or from/to
+  std::vector<BlendLayer> blend_layers_;
+  std::unique_ptr<LocalSampler> additive_;
+  std::vector<scene::Transform> additive_local_, additive_reference_, additive_delta_;
+  std::vector<float> mask_;
+  std::vector<scene::Transform> local_;
+  PlanarMotion character_;
+  Pose pose_;
+};
+
+}  // namespace glskin::anim

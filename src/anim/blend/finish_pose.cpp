@@ -1,0 +1,74 @@
+#include "anim/blend/finish_pose.hpp"
+
+#include "anim/compose.hpp"
+
+#include <algorithm>
+
+namespace glskin::anim {
+
+namespace {
+
+bool same(const scene::Transform& a, const scene::Transform& b) {
+  return a.translation == b.translation && a.rotation == b.rotation && a.scale == b.scale;
+}
+
+size_t morph_target_count(const scene::Mesh& mesh) {
+  size_t count = mesh.weights.size();
+  for (const scene::Primitive& prim : mesh.primitives) count = std::max(count, prim.targets.size());
+  return count;
+}
+
+}  // namespace
+
+void finish_pose(const scene::Asset& asset, const std::vector<scene::Transform>& local, Pose& out) {
+  const size_t node_count = asset.nodes.size();
+  out.local.resize(node_count);
+  const size_t given = std::min(node_count, local.size());
+  std::copy(local.begin(), local.begin() + given, out.local.begin());
+  for (size_t n = given; n < node_count; ++n) out.local[n] = asset.nodes[n].rest;
+
+  out.morph_weights.resize(node_count);
+  for (size_t n = 0; n < node_count; ++n) {
+    const scene::Node& node = asset.nodes[n];
+    std::vector<float>& w = out.morph_weights[n];
+    if (node.mesh < 0 || node.mesh >= static_cast<int>(asset.meshes.size())) {
+      w.clear();
+      continue;
+    }
+    const scene::Mesh& mesh = asset.meshes[node.mesh];
+    const std::vector<float>& source = node.weights.empty() ? mesh.weights : node.weights;
+    w.resize(std::max(source.size(), morph_target_count(mesh)));
+    std::fill(std::copy(source.begin(), source.end(), w.begin()), w.end(), 0.0f);
+  }
+
+  out.world.resize(node_count);
+  auto local_matrix = [&](size_t n) {
+    const scene::Node& node = asset.nodes[n];
+    return node.has_matrix && same(out.local[n], node.rest) ? node.matrix : compose_trs(out.local[n]);
+  };
+  // compute_hierarchy lists every node; a hand-made, shorter order leaves the rest as roots.
+  if (asset.node_order.size() < node_count)
+    for (size_t n = 0; n < node_count; ++n) out.world[n] = local_matrix(n);
+  for (int n : asset.node_order) {
+    if (n < 0 || n >= static_cast<int>(node_count)) continue;
+    const int p = asset.nodes[n].parent;
+    const glm::mat4 m = local_matrix(n);
+    out.world[n] = (p >= 0 && p < static_cast<int>(node_count)) ? affine_mul(out.world[p], m) : m;
+  }
+
+  out.palettes.resize(asset.skins.size());
+  for (size_t s = 0; s < asset.skins.size(); ++s) {
+    const scene::Skin& skin = asset.skins[s];
+    std::vector<glm::mat4>& palette = out.palettes[s];
+    palette.resize(skin.joints.size());
+    for (size_t j = 0; j < skin.joints.size(); ++j) {
+      const int joint = skin.joints[j];
+      const glm::mat4 world =
+          (joint >= 0 && joint < static_cast<int>(node_count)) ? out.world[joint] : glm::mat4(1.0f);
+      palette[j] =
+          j < skin.inverse_bind_matrices.size() ? affine_mul(world, skin.inverse_bind_matrices[j]) : world;
+    }
+  }
+}
+
+}  // namespace glskin::anim

@@ -1,0 +1,51 @@
+// One clip sampled into a local pose: a scene::Transform per node.
+#pragma once
+
+#include "scene/asset.hpp"
+
+#include <vector>
+
+namespace glskin::anim {
+
+// Samples one animation of an asset into local TRS, with a key cursor per channel so that forward
+// playback finds its key interval without a search (anim::sample with a cursor). Each layer of a
+// blend owns one: two layers reading one clip at different times would otherwise thrash the cursors.
+//
+// The asset must outlive the sampler and not change. Everything is allocated in the constructor;
+// set_clip() and sample() allocate nothing (sample() sizes `out` on its first use only). Channels the
+// Evaluator would skip (node or sampler out of range, wrong component count, too few values) are
+// skipped here too; `weights` channels are not part of a local pose and are ignored.
+class LocalSampler {
+ public:
+  explicit LocalSampler(const scene::Asset& asset, int clip = -1);
+
+  // -1 or any index out of range: the rest pose.
+  void set_clip(int clip);
+  int clip() const { return clip_; }
+  float duration() const;  // the clip's duration, 0 for the rest pose
+
+  // out[n] = node n's rest TRS, overwritten by the clip's channels at `time` (clamped to the keys;
+  // looping is the caller's: see wrap_time / Playback). out is resized to the node count.
+  void sample(float time, std::vector<scene::Transform>& out);
+
+  const std::vector<scene::Transform>& rest() const { return rest_; }
+
+ private:
+  struct Channel {
+    const scene::Sampler* sampler;
+    int node;
+    scene::TargetPath path;
+  };
+
+  const scene::Asset& asset_;
+  std::vector<scene::Transform> rest_;
+  std::vector<Channel> channels_;  // the current clip's valid TRS channels
+  std::vector<int> cursors_;       // one per channel
+  int clip_ = -1;
+};
+
+// Whether animation `clip`'s channel `ch` is one a local pose uses (TRS, indices in range, enough
+// values); the same test as the Evaluator's.
+bool is_usable_trs_channel(const scene::Asset& asset, const scene::Animation& clip, const scene::Channel& ch);
+
+}  // namespace glskin::anim
