@@ -1,1 +1,17 @@
-# glskin_gltf: to be written
+# glskin_gltf: .gltf / .glb → scene::Asset, validated. The only library that includes tiny_gltf.h
+# (Debian's compiled tinygltf; TINYGLTF_IMPLEMENTATION is never defined here).
+add_library(glskin_gltf STATIC
+  accessor.cpp
+  decode_animation.cpp
+  decode_material.cpp
+  decode_mesh.cpp
+  decode_nodes.cpp
+  glb.cpp
+  load.cpp
+  resources.cpp
+  validate.cpp
+)
+target_link_libraries(glskin_gltf
+  PUBLIC glskin_scene glskin_options
+  PRIVATE TinyGLTF::TinyGLTF nlohmann_json::nlohmann_json PkgConfig::STB
+)

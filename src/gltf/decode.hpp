@@ -1,0 +1,22 @@
+// Internal: the decode steps of load_from_memory(), each filling one part of the Asset from the parsed
+// tinygltf model. Each fails with a LoadFailure naming the JSON pointer of what is wrong.
+#pragma once
+
+#include "gltf/accessor.hpp"
+#include "gltf/load.hpp"
+#include "scene/asset.hpp"
+
+#include <nlohmann/json.hpp>
+
+namespace glskin::gltf::detail {
+
+void decode_meshes(const Document& doc, scene::Asset& asset);
+// Nodes, skins, cameras, scenes and the hierarchy; checks joint indices against each node's skin.
+void decode_nodes(const Document& doc, scene::Asset& asset);
+void decode_animations(const Document& doc, scene::Asset& asset);
+void decode_materials(const Document& doc, scene::Asset& asset);
+// Images come from the JSON `images` array (tinygltf never sees it): data URIs, files, buffer views.
+void decode_images(const nlohmann::json& root, const Document& doc, const std::string& base_dir,
+                   const LoadOptions& options, scene::Asset& asset);
+
+}  // namespace glskin::gltf::detail

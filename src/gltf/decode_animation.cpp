@@ -1,0 +1,144 @@
+#include "gltf/decode.hpp"
+
+#include "gltf/error.hpp"
+#include "gltf/layout.hpp"
+
+#include <cmath>
+#include <limits>
+
+namespace glskin::gltf::detail {
+namespace {
+
+scene::TargetPath parse_path(const std::string& path) {
+  if (path == "rotation") return scene::TargetPath::Rotation;
+  if (path == "scale") return scene::TargetPath::Scale;
+  if (path == "weights") return scene::TargetPath::Weights;
+  return scene::TargetPath::Translation;
+}
+
+const char* path_name(scene::TargetPath path) {
+  switch (path) {
+    case scene::TargetPath::Rotation:
+      return "rotation";
+    case scene::TargetPath::Scale:
+      return "scale";
+    case scene::TargetPath::Weights:
+      return "weights";
+    default:
+      return "translation";
+  }
+}
+
+bool is_normalized_int(const AccessorInfo& info) {
+  return info.normalized && info.component_type != kFloat && info.component_type != kUnsignedInt;
+}
+
+// Output accessor types per path (glTF 2.0, 3.11 "Animations"; KHR_mesh_quantization adds integer
+// translation and scale).
+void check_output_type(const AccessorInfo& info, int accessor, scene::TargetPath path,
+                       const std::string& at) {
+  const std::string name = "accessor " + std::to_string(accessor);
+  const char* type = path == scene::TargetPath::Rotation  ? "VEC4"
+                     : path == scene::TargetPath::Weights ? "SCALAR"
+                                                          : "VEC3";
+  if (info.type != type)
+    fail(at, name + " has type " + info.type + ", expected " + type + " for " + path_name(path));
+  const bool ok = info.component_type == kFloat ||
+                  (path == scene::TargetPath::Translation || path == scene::TargetPath::Scale
+                       ? info.component_type != kUnsignedInt
+                       : is_normalized_int(info));
+  if (!ok)
+    fail(at, name + " has component type " + component_name(info.component_type) +
+                 (info.normalized ? " (normalized)" : "") + ", not allowed for " + path_name(path));
+}
+
+}  // namespace
+
+void decode_animations(const Document& doc, scene::Asset& asset) {
+  for (size_t a = 0; a < doc.model.animations.size(); ++a) {
+    const tinygltf::Animation& src = doc.model.animations[a];
+    const std::string at = ptr("/animations", a);
+    scene::Animation anim;
+    anim.name = src.name;
+
+    // What each sampler animates decides its output type and, for weights, its width.
+    std::vector<int> sampler_path(src.samplers.size(), -1);
+    std::vector<int> sampler_width(src.samplers.size(), 0);
+    for (size_t c = 0; c < src.channels.size(); ++c) {
+      const tinygltf::AnimationChannel& ch = src.channels[c];
+      const std::string cat = ptr(ptr(at, "channels"), c);
+      if (ch.target_node < 0) continue;  // allowed: the target is defined by an extension (3.11)
+      const scene::TargetPath path = parse_path(ch.target_path);
+      int width = path == scene::TargetPath::Rotation ? 4 : 3;
+      const scene::Node& node = asset.nodes[ch.target_node];
+      if (path == scene::TargetPath::Weights) {
+        width = node.mesh >= 0 ? int(asset.meshes[node.mesh].weights.size()) : 0;
+        if (width == 0)
+          fail(ptr(cat, "target"), "weights channel targets node " + std::to_string(ch.target_node) +
+                                       ", which has no mesh with morph targets");
+      } else if (node.has_matrix) {
+        asset.warnings.push_back(cat + ": animates node " + std::to_string(ch.target_node) +
+                                 ", which has a matrix (invalid glTF); its decomposed TRS is animated");
+      }
+      int& p = sampler_path[ch.sampler];
+      if (p >= 0 && (p != int(path) || sampler_width[ch.sampler] != width))
+        fail(ptr(cat, "sampler"),
+             "sampler " + std::to_string(ch.sampler) + " is shared by channels of different paths");
+      p = int(path);
+      sampler_width[ch.sampler] = width;
+      anim.channels.push_back({ch.sampler, ch.target_node, path});
+    }
+
+    float start = std::numeric_limits<float>::infinity(), end = -std::numeric_limits<float>::infinity();
+    for (size_t s = 0; s < src.samplers.size(); ++s) {
+      const tinygltf::AnimationSampler& ss = src.samplers[s];
+      const std::string sat = ptr(ptr(at, "samplers"), s);
+      scene::Sampler sampler;
+      sampler.interpolation = ss.interpolation == "STEP"          ? scene::Interpolation::Step
+                              : ss.interpolation == "CUBICSPLINE" ? scene::Interpolation::CubicSpline
+                                                                  : scene::Interpolation::Linear;
+
+      const AccessorInfo input = accessor_info(doc, ss.input);
+      const std::string iat = ptr(sat, "input");
+      if (input.type != "SCALAR" || input.component_type != kFloat)
+        fail(iat, "accessor " + std::to_string(ss.input) + " has type " + input.type + " of " +
+                      component_name(input.component_type) + ", expected SCALAR of FLOAT");
+      sampler.times = read_floats(doc, ss.input);
+      for (size_t k = 0; k < sampler.times.size(); ++k) {
+        if (!std::isfinite(sampler.times[k])) fail(iat, "key time " + std::to_string(k) + " is not finite");
+        if (k > 0 && !(sampler.times[k] > sampler.times[k - 1]))
+          fail(iat, "key times are not strictly increasing at key " + std::to_string(k) + " (" +
+                        std::to_string(sampler.times[k - 1]) + " then " + std::to_string(sampler.times[k]) +
+                        ")");
+      }
+      const size_t keys = sampler.times.size();
+      const bool cubic = sampler.interpolation == scene::Interpolation::CubicSpline;
+      if (cubic && keys < 2) fail(iat, "CUBICSPLINE needs at least 2 keys, got " + std::to_string(keys));
+
+      const AccessorInfo output = accessor_info(doc, ss.output);
+      const std::string oat = ptr(sat, "output");
+      if (sampler_path[s] >= 0) check_output_type(output, ss.output, scene::TargetPath(sampler_path[s]), oat);
+      sampler.components =
+          sampler_path[s] == int(scene::TargetPath::Weights) ? sampler_width[s] : output.components;
+      // Weights outputs are SCALARs, `components` of them per key; CUBICSPLINE stores 3 elements per key.
+      const size_t per_key =
+          (cubic ? 3 : 1) * (sampler_path[s] == int(scene::TargetPath::Weights) ? sampler.components : 1);
+      if (output.count != keys * per_key)
+        fail(oat, "accessor " + std::to_string(ss.output) + " has " + std::to_string(output.count) +
+                      " elements, expected " + std::to_string(keys * per_key) + " (" + std::to_string(keys) +
+                      " keys x " + std::to_string(per_key) + " per key)");
+      sampler.values = read_floats(doc, ss.output);
+      for (size_t v = 0; v < sampler.values.size(); ++v)
+        if (!std::isfinite(sampler.values[v]))
+          fail(oat, "output value " + std::to_string(v) + " is not finite");
+      start = std::min(start, sampler.times.front());
+      end = std::max(end, sampler.times.back());
+      anim.samplers.push_back(std::move(sampler));
+    }
+    anim.start = anim.samplers.empty() ? 0.0f : start;
+    anim.duration = anim.samplers.empty() ? 0.0f : end;
+    asset.animations.push_back(std::move(anim));
+  }
+}
+
+}  // namespace glskin::gltf::detail

@@ -1,0 +1,26 @@
+// Bytes a glTF file refers to: `data:` URIs (RFC 2397, base64), files relative to the glTF file.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace glskin::gltf::detail {
+
+bool is_data_uri(const std::string& uri);
+
+// Decodes a base64 `data:` URI; nullopt when it is not base64 or not valid base64.
+std::optional<std::vector<uint8_t>> decode_data_uri(const std::string& uri);
+
+// Decoded payload size of a base64 `data:` URI without decoding it (nullopt when malformed).
+std::optional<uint64_t> data_uri_size(const std::string& uri);
+
+// Reads a file named by a relative URI (percent-decoded, relative to base_dir); nullopt when it cannot
+// be read or is larger than max_bytes.
+std::optional<std::vector<uint8_t>> read_uri_file(const std::string& base_dir, const std::string& uri,
+                                                  uint64_t max_bytes);
+
+std::optional<std::vector<uint8_t>> read_file(const std::string& path, uint64_t max_bytes);
+
+}  // namespace glskin::gltf::detail
