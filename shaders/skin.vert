@@ -21,6 +21,13 @@ uniform bool u_eight_influences;  // JOINTS_1 present: absent integer attributes
 // The joint palette: 4 RGBA32F texels per mat4 column by column, so ~16M texels allow far more
 // joints than a uniform block's 16 KB minimum (256 matrices).
 uniform samplerBuffer u_palette;
+// Morph targets (glTF 2.0, 3.7.2.2), applied before skinning: p += sum_t w_t * dp_t. Two RGBA32F texels
+// per target and vertex, (position delta, normal delta), at (t * vertex_count + vertex) * 2.
+const int kMaxMorphTargets = 32;
+uniform int u_morph_targets;  // 0 = none
+uniform int u_morph_vertex_count;
+uniform float u_morph_weights[kMaxMorphTargets];
+uniform samplerBuffer u_morph;
 
 out vec3 v_world_position;
 out vec3 v_world_normal;
@@ -33,6 +40,13 @@ mat4 palette_matrix(uint joint) {
 }
 
 void main() {
+  vec3 position = a_position;
+  vec3 normal = a_normal;
+  for (int t = 0; t < u_morph_targets; ++t) {
+    int texel = (t * u_morph_vertex_count + gl_VertexID) * 2;  // gl_VertexID: the index, when indexed
+    position += u_morph_weights[t] * texelFetch(u_morph, texel).xyz;
+    normal += u_morph_weights[t] * texelFetch(u_morph, texel + 1).xyz;
+  }
   mat4 model = u_model;
   mat3 normal_matrix = u_normal_matrix;
   if (u_skinned) {
@@ -45,9 +59,9 @@ void main() {
     // Normals transform by the inverse transpose, which keeps them outward under mirroring too.
     normal_matrix = transpose(inverse(mat3(model)));
   }
-  vec4 world = model * vec4(a_position, 1.0);
+  vec4 world = model * vec4(position, 1.0);
   v_world_position = world.xyz;
-  v_world_normal = normal_matrix * a_normal;
+  v_world_normal = normal_matrix * normal;
   v_texcoord0 = a_texcoord0;
   gl_Position = u_view_projection * world;
 }

@@ -80,6 +80,30 @@ GLuint upload_texture(const GlApi& gl, const scene::Texture& texture, const scen
   return id;
 }
 
+void upload_morph_targets(const GlApi& gl, const scene::Primitive& primitive, GpuPrimitive& out) {
+  const size_t count = primitive.positions.size();
+  std::vector<glm::vec4> deltas(primitive.targets.size() * count * 2, glm::vec4(0.0f));
+  for (size_t t = 0; t < primitive.targets.size(); ++t) {
+    const scene::MorphTarget& target = primitive.targets[t];
+    for (size_t v = 0; v < count; ++v) {
+      const size_t texel = (t * count + v) * 2;
+      if (!target.positions.empty()) deltas[texel] = glm::vec4(target.positions[v], 0.0f);
+      if (!target.normals.empty()) deltas[texel + 1] = glm::vec4(target.normals[v], 0.0f);
+    }
+  }
+  gl.GenBuffers(1, &out.morph_buffer);
+  gl.BindBuffer(GL_TEXTURE_BUFFER, out.morph_buffer);
+  gl.BufferData(GL_TEXTURE_BUFFER, static_cast<GLsizeiptr>(deltas.size() * sizeof(glm::vec4)), deltas.data(),
+                GL_STATIC_DRAW);
+  gl.GenTextures(1, &out.morph_texture);
+  gl.BindTexture(GL_TEXTURE_BUFFER, out.morph_texture);
+  gl.TexBuffer(GL_TEXTURE_BUFFER, GL_RGBA32F, out.morph_buffer);
+  gl.BindTexture(GL_TEXTURE_BUFFER, 0);
+  gl.BindBuffer(GL_TEXTURE_BUFFER, 0);
+  out.morph_targets = static_cast<int>(primitive.targets.size());
+  out.morph_vertex_count = static_cast<int>(count);
+}
+
 }  // namespace
 
 GLenum gl_mode(scene::PrimitiveMode mode) {
@@ -108,6 +132,7 @@ scene::Primitive with_flat_normals(const scene::Primitive& primitive) {
   scene::Primitive out;
   out.mode = scene::PrimitiveMode::Triangles;
   out.material = primitive.material;
+  out.targets.resize(primitive.targets.size());
   for (size_t t = 0; t < triangles; ++t) {
     const glm::uvec3 corner = triangle(primitive.mode, t);
     uint32_t v[3];
@@ -127,6 +152,9 @@ scene::Primitive with_flat_normals(const scene::Primitive& primitive) {
       append_if(primitive.weights0, index, out.weights0);
       append_if(primitive.joints1, index, out.joints1);
       append_if(primitive.weights1, index, out.weights1);
+      for (size_t t = 0; t < primitive.targets.size(); ++t) {
+        append_if(primitive.targets[t].positions, index, out.targets[t].positions);
+      }
     }
   }
   return out;
@@ -146,6 +174,13 @@ std::string upload_primitive(const GlApi& gl, const scene::Primitive& source, co
   }
   if (source.joints0.empty() != source.weights0.empty())
     return where + ": JOINTS_0 without WEIGHTS_0 or back";
+  for (size_t t = 0; t < source.targets.size(); ++t) {
+    const std::string target = where + "/targets/" + std::to_string(t);
+    if (std::string e = check_size(source.targets[t].positions.size(), n, "POSITION", target); !e.empty())
+      return e;
+    if (std::string e = check_size(source.targets[t].normals.size(), n, "NORMAL", target); !e.empty())
+      return e;
+  }
   if (source.joints1.empty() != source.weights1.empty() ||
       (!source.joints1.empty() && source.joints0.empty()))
     return where + ": JOINTS_1 and WEIGHTS_1 need each other and JOINTS_0";
@@ -219,6 +254,7 @@ std::string upload_primitive(const GlApi& gl, const scene::Primitive& source, co
   }
   gl.BindVertexArray(0);
   gl.BindBuffer(GL_ARRAY_BUFFER, 0);
+  if (!primitive.targets.empty() && count > 0) upload_morph_targets(gl, primitive, out);
   out.mode = gl_mode(primitive.mode);
   out.has_joints = !primitive.joints0.empty();
   out.has_joints1 = !primitive.joints1.empty();
@@ -230,6 +266,8 @@ void release_primitive(const GlApi& gl, GpuPrimitive& primitive) {
   if (primitive.vao != 0) gl.DeleteVertexArrays(1, &primitive.vao);
   if (primitive.vertex_buffer != 0) gl.DeleteBuffers(1, &primitive.vertex_buffer);
   if (primitive.index_buffer != 0) gl.DeleteBuffers(1, &primitive.index_buffer);
+  if (primitive.morph_texture != 0) gl.DeleteTextures(1, &primitive.morph_texture);
+  if (primitive.morph_buffer != 0) gl.DeleteBuffers(1, &primitive.morph_buffer);
   primitive = GpuPrimitive{};
 }
 

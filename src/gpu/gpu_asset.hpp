@@ -25,6 +25,9 @@ enum AttributeLocation : GLuint {
   kWeights1Location = 6,
 };
 
+// skin.vert's uniform array of morph weights: targets beyond it are not applied.
+constexpr int kMaxMorphTargets = 32;
+
 struct GpuPrimitive {
   GLuint vao = 0;
   GLuint vertex_buffer = 0;  // positions | normals | texcoords | joints | weights, one block each
@@ -35,13 +38,19 @@ struct GpuPrimitive {
   bool has_joints = false;   // JOINTS_0 and WEIGHTS_0 present: skinnable
   bool has_joints1 = false;  // JOINTS_1 and WEIGHTS_1 too: 8 influences
   int material = -1;
+  // Morph target deltas: a buffer texture of (position, normal) RGBA32F pairs, target by target.
+  GLuint morph_buffer = 0;
+  GLuint morph_texture = 0;
+  int morph_targets = 0;
+  int morph_vertex_count = 0;
 };
 
 // GL mode for a scene mode (GL_POINTS ... GL_TRIANGLE_FAN).
 GLenum gl_mode(scene::PrimitiveMode mode);
 
 // The vertices a primitive is drawn with. When it has no normals and draws triangles (list, strip or
-// fan), every triangle gets its own three vertices and the flat normal normalize((b - a) x (c - a))
+// fan), every triangle gets its own three vertices (morph target positions too; their normal deltas
+// are dropped) and the flat normal normalize((b - a) x (c - a))
 // (glTF 2.0, 3.7.2.1: "client implementations MUST calculate flat normals"), so the result is a
 // non-indexed triangle list. Otherwise the primitive is returned as is. Degenerate triangles get a
 // zero normal (drawn unlit).

@@ -5,11 +5,14 @@
 
 #include <glm/gtc/type_ptr.hpp>
 
+#include <algorithm>
+
 namespace glskin::gpu {
 namespace {
 
 constexpr GLint kBaseColorUnit = 0;
 constexpr GLint kPaletteUnit = 1;
+constexpr GLint kMorphUnit = 2;
 // glTF's default material (glTF 2.0, 3.9.6): white, opaque, single-sided.
 const scene::Material kDefaultMaterial;
 
@@ -43,9 +46,14 @@ std::string Renderer::build() {
   loc_.ambient_color = gl_.GetUniformLocation(program_, "u_ambient_color");
   loc_.alpha_mode = gl_.GetUniformLocation(program_, "u_alpha_mode");
   loc_.alpha_cutoff = gl_.GetUniformLocation(program_, "u_alpha_cutoff");
+  loc_.morph_targets = gl_.GetUniformLocation(program_, "u_morph_targets");
+  loc_.morph_vertex_count = gl_.GetUniformLocation(program_, "u_morph_vertex_count");
+  loc_.morph_weights = gl_.GetUniformLocation(program_, "u_morph_weights");
+  loc_.morph = gl_.GetUniformLocation(program_, "u_morph");
   gl_.UseProgram(program_);
   gl_.Uniform1i(loc_.base_color_texture, kBaseColorUnit);
   gl_.Uniform1i(loc_.palette, kPaletteUnit);
+  gl_.Uniform1i(loc_.morph, kMorphUnit);
   gl_.UseProgram(0);
 
   // Materials without a texture sample this: sRGB 255 decodes to exactly 1.0.
@@ -163,6 +171,20 @@ void Renderer::draw_node(const scene::Asset& asset, int node_index, const anim::
     gl_.BindTexture(GL_TEXTURE_2D, texture != 0 ? texture : white_texture_);
     gl_.ActiveTexture(GL_TEXTURE0 + kPaletteUnit);
     gl_.BindTexture(GL_TEXTURE_BUFFER, skinned ? palettes[static_cast<size_t>(node.skin)].texture : 0);
+    // The pose's weights for this node (node.weights or mesh.weights, animated); none = no morphing.
+    const std::vector<float>* weights = node_index < static_cast<int>(pose.morph_weights.size())
+                                            ? &pose.morph_weights[static_cast<size_t>(node_index)]
+                                            : nullptr;
+    int targets =
+        weights != nullptr ? std::min(static_cast<int>(weights->size()), primitive.morph_targets) : 0;
+    targets = std::min(targets, kMaxMorphTargets);
+    gl_.Uniform1i(loc_.morph_targets, targets);
+    if (targets > 0) {
+      gl_.Uniform1i(loc_.morph_vertex_count, primitive.morph_vertex_count);
+      gl_.Uniform1fv(loc_.morph_weights, targets, weights->data());
+    }
+    gl_.ActiveTexture(GL_TEXTURE0 + kMorphUnit);
+    gl_.BindTexture(GL_TEXTURE_BUFFER, targets > 0 ? primitive.morph_texture : 0);
     gl_.ActiveTexture(GL_TEXTURE0);
 
     gl_.BindVertexArray(primitive.vao);

@@ -7,11 +7,14 @@
 
 #include <glm/gtc/type_ptr.hpp>
 
+#include <algorithm>
+
 namespace glskin::gpu {
 
 std::string capture_skinned_positions(const GlApi& gl, const scene::Primitive& primitive,
                                       const std::vector<glm::mat4>& palette, std::vector<glm::vec3>& out,
-                                      std::vector<glm::vec3>* normals, const glm::mat4& model) {
+                                      std::vector<glm::vec3>* normals, const glm::mat4& model,
+                                      const std::vector<float>& morph_weights) {
   out.clear();
   if (normals != nullptr) normals->clear();
   // Captured per vertex in vertex order: drop the indices and keep the attributes as they are.
@@ -71,6 +74,17 @@ std::string capture_skinned_positions(const GlApi& gl, const scene::Primitive& p
   gl.Uniform1i(gl.GetUniformLocation(program, "u_palette"), 0);
   gl.ActiveTexture(GL_TEXTURE0);
   gl.BindTexture(GL_TEXTURE_BUFFER, gpu_palette.texture);
+  const int targets = std::min(
+      {static_cast<int>(morph_weights.size()), gpu.morph_targets, static_cast<int>(kMaxMorphTargets)});
+  gl.Uniform1i(gl.GetUniformLocation(program, "u_morph_targets"), targets);
+  if (targets > 0) {
+    gl.Uniform1i(gl.GetUniformLocation(program, "u_morph_vertex_count"), gpu.morph_vertex_count);
+    gl.Uniform1fv(gl.GetUniformLocation(program, "u_morph_weights"), targets, morph_weights.data());
+    gl.Uniform1i(gl.GetUniformLocation(program, "u_morph"), 1);
+    gl.ActiveTexture(GL_TEXTURE1);
+    gl.BindTexture(GL_TEXTURE_BUFFER, gpu.morph_texture);
+    gl.ActiveTexture(GL_TEXTURE0);
+  }
 
   gl.Enable(GL_RASTERIZER_DISCARD);
   gl.BindVertexArray(gpu.vao);
@@ -89,6 +103,9 @@ std::string capture_skinned_positions(const GlApi& gl, const scene::Primitive& p
   gl.BindBuffer(GL_TRANSFORM_FEEDBACK_BUFFER, 0);
   gl.DeleteBuffers(1, &feedback);
   gl.BindTexture(GL_TEXTURE_BUFFER, 0);
+  gl.ActiveTexture(GL_TEXTURE1);
+  gl.BindTexture(GL_TEXTURE_BUFFER, 0);
+  gl.ActiveTexture(GL_TEXTURE0);
   gl.UseProgram(0);
   release_palette(gl, gpu_palette);
   release_primitive(gl, gpu);

@@ -13,13 +13,15 @@
 namespace glskin::gpu {
 
 // One output per vertex of `primitive` (indices ignored), in vertex order: palette-blended
-// (sum of w_i * palette[j_i] over JOINTS_0, and JOINTS_1 when present) * position, or `model` * position when
-// the primitive has no joints. `normals`, when given, receives the transformed (unnormalized) normals; a
+// (sum of w_i * palette[j_i] over JOINTS_0, and JOINTS_1 when present) * morphed position
+// (position + sum_t morph_weights[t] * target_t, the first kMaxMorphTargets targets), or `model` * position
+// when the primitive has no joints. `normals`, when given, receives the transformed (unnormalized) normals; a
 // primitive without normals gets zero normals here (flat normals need unshared vertices). Needs a current
 // context; returns "" or the reason. Builds and frees its own GL objects: a test tool, not a per-frame path.
 std::string capture_skinned_positions(const GlApi& gl, const scene::Primitive& primitive,
                                       const std::vector<glm::mat4>& palette, std::vector<glm::vec3>& out,
                                       std::vector<glm::vec3>* normals = nullptr,
-                                      const glm::mat4& model = glm::mat4(1.0f));
+                                      const glm::mat4& model = glm::mat4(1.0f),
+                                      const std::vector<float>& morph_weights = {});
 
 }  // namespace glskin::gpu

@@ -186,11 +186,8 @@ scene::Asset skinned_quad() {
   return asset;
 }
 
-TEST_F(GpuRender, SkinnedQuadFollowsThePaletteNotTheMeshNode) {
-  const scene::Asset asset = skinned_quad();
-  anim::Pose pose = test::pose_with_world(asset, glm::translate(glm::mat4(1.0f), glm::vec3(100, 0, 0)));
-  pose.palettes[0] = {glm::mat4(1.0f), glm::translate(glm::mat4(1.0f), glm::vec3(1, 0, 0))};
-  const std::vector<uint8_t> image = render(asset, pose);
+// Row 32 of an image of the quad moved to x in [0, 1]: lit inside, background outside.
+void expect_quad_moved_half_right(const std::vector<uint8_t>& image) {
   const double low = pixel_edge(0.0), high = pixel_edge(1.0);  // 32 and 57.75
   const int row = 32;
   for (int x = 0; x < kSize; ++x) {
@@ -200,6 +197,23 @@ TEST_F(GpuRender, SkinnedQuadFollowsThePaletteNotTheMeshNode) {
       EXPECT_TRUE(exact(pixel(image, kSize, x, row), kBackgroundRgba)) << x;
     }
   }
+}
+
+TEST_F(GpuRender, SkinnedQuadFollowsThePaletteNotTheMeshNode) {
+  const scene::Asset asset = skinned_quad();
+  anim::Pose pose = test::pose_with_world(asset, glm::translate(glm::mat4(1.0f), glm::vec3(100, 0, 0)));
+  pose.palettes[0] = {glm::mat4(1.0f), glm::translate(glm::mat4(1.0f), glm::vec3(1, 0, 0))};
+  expect_quad_moved_half_right(render(asset, pose));
+}
+
+TEST_F(GpuRender, MorphTargetMovesTheQuadByItsWeight) {
+  scene::Primitive p = test::quad();
+  p.targets.resize(1);
+  p.targets[0].positions.assign(4, glm::vec3(1, 0, 0));
+  const scene::Asset asset = test::single_node_asset(p, material(kBase));
+  anim::Pose pose = test::pose_with_world(asset, glm::mat4(1.0f));
+  pose.morph_weights = {{0.5f}};
+  expect_quad_moved_half_right(render(asset, pose));
 }
 
 TEST_F(GpuRender, PaletteMirrorStaysVisibleWithCulling) {

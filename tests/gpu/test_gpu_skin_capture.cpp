@@ -144,6 +144,34 @@ TEST_F(GpuSkinCapture, JointsOneAddFourMoreInfluences) {
   }
 }
 
+TEST_F(GpuSkinCapture, MorphTargetsApplyBeforeSkinning) {
+  scene::Primitive p = four_influence_primitive();
+  p.targets.resize(2);
+  for (size_t v = 0; v < p.positions.size(); ++v) {
+    const float t = static_cast<float>(v);
+    p.targets[0].positions.emplace_back(0.5f, -0.25f * t, 1.0f);
+    p.targets[0].normals.emplace_back(0.0f, 0.3f, 0.0f);
+    p.targets[1].positions.emplace_back(std::cos(t), 0.0f, -2.0f);
+  }
+  const std::vector<float> weights = {0.3f, -0.5f};
+  const std::vector<glm::mat4> joints = palette();
+  std::vector<glm::vec3> positions, normals;
+  ASSERT_EQ(capture_skinned_positions(gl(), p, joints, positions, &normals, glm::mat4(1.0f), weights), "");
+  ASSERT_EQ(positions.size(), p.positions.size());
+  for (size_t v = 0; v < p.positions.size(); ++v) {
+    const glm::vec3 morphed =
+        p.positions[v] + weights[0] * p.targets[0].positions[v] + weights[1] * p.targets[1].positions[v];
+    const glm::vec3 morphed_normal = p.normals[v] + weights[0] * p.targets[0].normals[v];
+    const glm::mat4 m = blended(joints, p.joints0[v], p.weights0[v]);
+    expect_close(positions[v], glm::vec3(m * glm::vec4(morphed, 1.0f)), v);
+    expect_close(normals[v], glm::transpose(glm::inverse(glm::mat3(m))) * morphed_normal, v);
+  }
+  // Without weights the targets are not applied.
+  ASSERT_EQ(capture_skinned_positions(gl(), p, joints, positions), "");
+  expect_close(positions[3],
+               glm::vec3(blended(joints, p.joints0[3], p.weights0[3]) * glm::vec4(p.positions[3], 1)), 3);
+}
+
 TEST_F(GpuSkinCapture, MismatchedAttributesAreAnError) {
   scene::Primitive p = four_influence_primitive();
   p.weights0.pop_back();
