@@ -173,6 +173,7 @@ SquadSpline::SquadSpline(std::vector<glm::quat> keys) : keys_(std::move(keys)) {
 }
 
 glm::quat SquadSpline::evaluate(float u) const {
+  if (keys_.empty()) return glm::quat(1.0f, 0.0f, 0.0f, 0.0f);
   if (keys_.size() == 1) return keys_[0];
   const int n = static_cast<int>(keys_.size()) - 1;
   const float clamped = std::clamp(u, 0.0f, static_cast<float>(n));

@@ -65,7 +65,7 @@ glm::quat squad(const glm::quat& q0, const glm::quat& q1, const glm::quat& s0, c
 class SquadSpline {
  public:
   explicit SquadSpline(std::vector<glm::quat> keys);
-  glm::quat evaluate(float u) const;  // u in [0, key_count - 1], clamped
+  glm::quat evaluate(float u) const;  // u in [0, key_count - 1], clamped; identity without keys
   std::size_t key_count() const { return keys_.size(); }
   const std::vector<glm::quat>& keys() const { return keys_; }          // sign-aligned
   const std::vector<glm::quat>& controls() const { return controls_; }  // s_i

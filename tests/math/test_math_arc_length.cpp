@@ -41,6 +41,19 @@ Curve test_spline() {
   return to_curve(s);
 }
 
+TEST(Curve, SampledPolylineAndFiniteDifferenceSecondDerivative) {
+  const Curve c = circle(2.0f);  // has no second_derivative function
+  const auto points = sample_polyline(c, 5);
+  ASSERT_EQ(points.size(), 5u);
+  EXPECT_NEAR(points[1].z, 2.0f, 1e-6f);  // u = 1/4: (0, 0, R)
+  EXPECT_NEAR(points[4].x, 2.0f, 1e-5f);
+  // r'' = -R (2π)² (cos 2πu, 0, sin 2πu).
+  const glm::vec3 dd = second_derivative_at(c, 0.125f);
+  const float expected = -2.0f * kTwoPi * kTwoPi * std::sqrt(0.5f);
+  EXPECT_NEAR(dd.x, expected, 1e-3f * std::abs(expected));
+  EXPECT_NEAR(dd.z, expected, 1e-3f * std::abs(expected));
+}
+
 TEST(ArcLength, CircleLength) {
   const ArcLengthTable t(circle(1.5f), 32);
   EXPECT_NEAR(t.length(), 2.0 * glm::pi<double>() * 1.5, 1e-5);

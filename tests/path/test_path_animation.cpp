@@ -62,6 +62,10 @@ TEST(PathAnimation, CentreOfInterestLooksAtThePoint) {
     EXPECT_NEAR(f.normal.y, 0.0f, 1e-5f);
     expect_orthonormal(f, 1e-5f);
   }
+  // On the point itself it looks along the path instead of failing.
+  p.orient_towards(torus_knot().position(0.0f));
+  const Frame on_point = p.frame_at(0.0f);
+  expect_near(on_point.tangent, glm::normalize(torus_knot().derivative(0.0f)), 1e-5f);
   // A moving point.
   p.orient_towards([](float t) { return glm::vec3(t, 0.0f, 0.0f); });
   const Frame f = p.frame_at(1.5f);

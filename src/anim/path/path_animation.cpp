@@ -63,16 +63,21 @@ Frame PathAnimation::frame_at(float time) const {
     case OrientationMode::kCentreOfInterest: {
       Frame f;
       f.position = position;
-      f.tangent = glm::normalize(centre_(time) - position);  // local +Z: towards the point
-      f.binormal = perpendicular_to(f.tangent, up_);         // local +Y: as close to up as possible
-      f.normal = glm::cross(f.binormal, f.tangent);          // local +X completes the right-handed frame
+      const glm::vec3 to_centre = centre_(time) - position;
+      // local +Z: towards the point (along the path while the object is on the point itself).
+      f.tangent = glm::length(to_centre) > 1e-6f ? glm::normalize(to_centre)
+                                                 : glm::normalize(table_.curve().derivative(u));
+      f.binormal = perpendicular_to(f.tangent, up_);  // local +Y: as close to up as possible
+      f.normal = glm::cross(f.binormal, f.tangent);   // local +X completes the right-handed frame
       update_orientation(f);
       return f;
     }
     case OrientationMode::kKeyframed: {
       // Key index plus fraction within the key interval: the squad spline's parameter.
       float key_u = 0.0f;
-      if (time >= key_times_.back()) {
+      if (key_times_.empty()) {
+        key_u = 0.0f;  // no keys given: the identity
+      } else if (time >= key_times_.back()) {
         key_u = static_cast<float>(key_times_.size() - 1);
       } else if (time > key_times_.front()) {
         const auto k = static_cast<std::size_t>(std::upper_bound(key_times_.begin(), key_times_.end(), time) -
