@@ -119,7 +119,7 @@ class Checker {
     if (!a->is_array()) fail(where, "expected an array, got " + type_name(*a));
     if (a->size() < min_items) fail(where, "expected at least " + std::to_string(min_items) + " element(s)");
     for (size_t i = 0; i < a->size(); ++i)
-      if (!(*a)[i].is_object()) fail(ptr(where, i), "expected an object, got " + type_name((*a)[i]));
+      if (!(*a)[i].is_object()) fail(ptr(where, i), "expected an object, got " + describe((*a)[i]));
     return a;
   }
 

@@ -446,13 +446,13 @@ TEST(GltfDecode, AnimationInterpolationsQuantizedRotationsAndWeights) {
 
 // A 2x1 24-bit BMP (bottom-up rows, BGR): red, green.
 std::vector<uint8_t> tiny_bmp() {
-  std::vector<uint8_t> b = {'B', 'M', 62, 0, 0, 0, 0, 0,    0,    0, 54,  0,    0,    0,  // file header,
-                                                                                          // pixel data at 54
-                            40,  0,   0,  0, 2, 0, 0, 0,    1,    0, 0,   0,    1,    0, 24, 0, 0,
-                            0,   0,   0,  8, 0, 0, 0, 0x13, 0x0B, 0, 0,   0x13, 0x0B, 0, 0,  0, 0,
-                            0,   0,   0,  0, 0, 0, 0, 0,    255,  0, 255, 0,    0,    0};  // BGR red, BGR
-                                                                                           // green, 2 bytes
-                                                                                           // row padding
+  std::vector<uint8_t> b = {'B', 'M', 62, 0, 0, 0, 0, 0, 0, 0, 54, 0, 0, 0,  // file header,
+                                                                             // pixel data at 54
+                            40, 0, 0, 0, 2, 0, 0, 0, 1, 0, 0, 0, 1, 0, 24, 0, 0, 0, 0, 0, 8, 0, 0, 0, 0x13,
+                            0x0B, 0, 0, 0x13, 0x0B, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 255, 0, 255, 0, 0,
+                            0};  // BGR red, BGR
+                                 // green, 2 bytes
+                                 // row padding
   return b;
 }
 
