@@ -46,6 +46,8 @@ add_subdirectory(src/skin)
 add_subdirectory(src/image)
 add_subdirectory(src/context)
 add_subdirectory(src/gpu)
+add_subdirectory(src/demo)
+add_subdirectory(src/viewer)
 add_subdirectory(src/app)
 add_subdirectory(tools)
 

@@ -12,6 +12,8 @@ add_executable(glskin
   cmd_render.cpp
   cmd_pose.cpp
   cmd_compare.cpp
+  cmd_demo.cpp
+  cmd_view.cpp
 )
 target_compile_definitions(glskin PRIVATE GLSKIN_VERSION="${PROJECT_VERSION}")
 target_link_libraries(glskin PRIVATE glskin_gltf glskin_anim glskin_skin glskin_gpu glskin_context glskin_image)

@@ -19,6 +19,8 @@ const Command kCommands[] = {
     {"render", glskin::app::run_render, "render animation frames headless to PNG (EGL or OSMesa)"},
     {"pose", glskin::app::run_pose, "print the CPU evaluation (world matrices, skinned positions) as JSON"},
     {"compare", glskin::app::run_compare, "compare two PNG images: max/mean difference, PSNR, pixels over"},
+    {"demo", glskin::app::run_demo, "render a picture of one technique of the keyframing lecture (--list)"},
+    {"view", glskin::app::run_view, "open a model in an interactive window (GLFW + Dear ImGui)"},
 };
 
 void print_usage(std::FILE* out) {

@@ -1,0 +1,1 @@
+# glskin_demo: the lecture's demo pictures (to be written)

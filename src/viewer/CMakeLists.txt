@@ -1,0 +1,1 @@
+# glskin_viewer: the interactive viewer (to be written)
