@@ -190,7 +190,11 @@ std::string upload_primitive(const GlApi& gl, const scene::Primitive& source, co
              ", there are " + std::to_string(n) + " vertices";
     }
   }
-  const scene::Primitive primitive = with_flat_normals(source);
+  // Only a triangle primitive without normals is rebuilt; any other is uploaded from `source` as is.
+  scene::Primitive flat;
+  const bool needs_flat = source.normals.empty() && is_triangles(source.mode);
+  if (needs_flat) flat = with_flat_normals(source);
+  const scene::Primitive& primitive = needs_flat ? flat : source;
   const size_t count = primitive.positions.size();
 
   const size_t positions_bytes = count * sizeof(glm::vec3);

@@ -124,6 +124,7 @@ std::string Renderer::draw(const scene::Asset& asset, int scene, const anim::Pos
 
 void Renderer::draw_node(const scene::Asset& asset, int node_index, const anim::Pose& pose,
                          const RenderOptions& options, bool blend_pass) {
+  if (node_index < 0 || node_index >= static_cast<int>(asset.nodes.size())) return;  // not the uploaded asset
   const scene::Node& node = asset.nodes[static_cast<size_t>(node_index)];
   const auto& meshes = gpu_asset_.meshes();
   if (node.mesh < 0 || node.mesh >= static_cast<int>(meshes.size())) return;
