@@ -353,6 +353,29 @@ TEST_F(GpuRender, AlphaMaskCutsAndBlendMixesOverTheBackground) {
   EXPECT_TRUE(near(pixel(render(asset, pose), kSize, 32, 32), want));
 }
 
+TEST_F(GpuRender, NearerSurfaceWinsInEitherDrawOrder) {
+  // Node 0: the big quad at z = 0; node 1: a small one at z = 0.5 (nearer), another colour.
+  scene::Asset asset = test::single_node_asset(test::quad(), material(kBase));
+  const glm::vec4 green{0.1f, 0.7f, 0.2f, 1.0f};
+  scene::Mesh small;
+  small.primitives.push_back(test::quad(0.25f));
+  small.primitives.back().material = 1;
+  asset.meshes.push_back(small);
+  asset.materials.push_back(material(green));
+  scene::Node near_node;
+  near_node.mesh = 1;
+  asset.nodes.push_back(near_node);
+  anim::Pose pose = test::pose_with_world(asset, glm::mat4(1.0f));
+  pose.world[1] = glm::translate(glm::mat4(1.0f), glm::vec3(0, 0, 0.5f));
+  for (const std::vector<int>& roots : {std::vector<int>{0, 1}, std::vector<int>{1, 0}}) {
+    asset.scenes[0].roots = roots;
+    ASSERT_EQ(scene::compute_hierarchy(asset), "");
+    const std::vector<uint8_t> image = render(asset, pose);
+    EXPECT_TRUE(near(pixel(image, kSize, 32, 32), lit(green))) << roots[0];
+    EXPECT_TRUE(near(pixel(image, kSize, 22, 32), lit(kBase))) << roots[0];
+  }
+}
+
 // The picture to look at: a bent two-joint tube, framed by frame_bounds, with its skeleton on top.
 // Written to the build folder as gpu_two_joint_tube.png.
 TEST_F(GpuRender, BentTubeWithSkeletonOverlay) {
