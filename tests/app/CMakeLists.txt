@@ -18,6 +18,7 @@ if(NODE_EXECUTABLE)
 endif()
 
 # Bad usage and bad input: exit 2, one line on stderr that names the problem, no crash.
+# Each case: NAME|TEXT STDERR MUST CONTAIN|ARGUMENTS separated by ^.
 file(MAKE_DIRECTORY ${BAD_DIR})
 file(WRITE ${BAD_DIR}/not_json.gltf "this is not JSON {")
 file(WRITE ${BAD_DIR}/truncated.glb "glTF")
@@ -28,30 +29,31 @@ file(WRITE ${BAD_DIR}/missing_buffer.gltf
 set(TENTACLE ${CMAKE_SOURCE_DIR}/assets/tentacle.gltf)
 set(failure_cases
   "unknown_command|glskin: unknown command 'rendr'|rendr"
-  "unknown_option|unknown option '--frame'|render;${TENTACLE};--frame;3"
+  "unknown_option|unknown option '--frame'|render^${TENTACLE}^--frame^3"
   "missing_model|missing argument|render"
-  "bad_size|--size 12:34|render;${TENTACLE};--size;12:34"
-  "bad_backend|--backend vulkan|render;${TENTACLE};--backend;vulkan"
-  "bad_time|--time soon|render;${TENTACLE};--time;soon"
-  "time_and_frames|either --time or --frames|render;${TENTACLE};--time;1;--frames;3"
-  "bad_animation|no animation of that name|render;${TENTACLE};--animation;walk"
-  "animation_out_of_range|the file has 2 animations|pose;${TENTACLE};--animation;7"
-  "bad_camera|seven numbers|render;${TENTACLE};--camera;1,2,3"
-  "bad_pattern|only %d|render;${TENTACLE};--output;${BAD_DIR}/x_%s.png"
-  "pattern_without_number|needs a frame number|render;${TENTACLE};--frames;3;--output;${BAD_DIR}/x.png"
-  "missing_file|no_such_file.gltf|info;${BAD_DIR}/no_such_file.gltf"
-  "not_json|not_json.gltf|info;${BAD_DIR}/not_json.gltf"
-  "truncated_glb|truncated.glb|info;${BAD_DIR}/truncated.glb"
-  "node_mesh_out_of_range|/nodes/0/mesh|render;${BAD_DIR}/bad_node.gltf"
-  "missing_buffer|nowhere.bin|pose;${BAD_DIR}/missing_buffer.gltf"
-  "bad_times|--times 0,,1|pose;${TENTACLE};--times;0,,1"
-  "compare_missing_image|no_such.png|compare;${BAD_DIR}/no_such.png;${BAD_DIR}/no_such.png"
+  "bad_size|--size 12:34|render^${TENTACLE}^--size^12:34"
+  "bad_backend|--backend vulkan|render^${TENTACLE}^--backend^vulkan"
+  "bad_time|--time soon|render^${TENTACLE}^--time^soon"
+  "time_and_frames|either --time or --frames|render^${TENTACLE}^--time^1^--frames^3"
+  "bad_animation|no animation of that name|render^${TENTACLE}^--animation^walk"
+  "animation_out_of_range|the file has 2 animations|pose^${TENTACLE}^--animation^7"
+  "bad_camera|seven numbers|render^${TENTACLE}^--camera^1,2,3"
+  "bad_pattern|only %d|render^${TENTACLE}^--output^${BAD_DIR}/x_%s.png"
+  "pattern_without_number|needs a frame number|render^${TENTACLE}^--frames^3^--output^${BAD_DIR}/x.png"
+  "missing_file|no_such_file.gltf|info^${BAD_DIR}/no_such_file.gltf"
+  "not_json|not_json.gltf|info^${BAD_DIR}/not_json.gltf"
+  "truncated_glb|truncated.glb|info^${BAD_DIR}/truncated.glb"
+  "node_mesh_out_of_range|/nodes/0/mesh|render^${BAD_DIR}/bad_node.gltf"
+  "missing_buffer|nowhere.bin|pose^${BAD_DIR}/missing_buffer.gltf"
+  "bad_times|--times 0,,1|pose^${TENTACLE}^--times^0,,1"
+  "compare_missing_image|no_such.png|compare^${BAD_DIR}/no_such.png^${BAD_DIR}/no_such.png"
 )
 foreach(case IN LISTS failure_cases)
   string(REPLACE "|" ";" parts "${case}")
   list(GET parts 0 name)
   list(GET parts 1 expected)
-  list(SUBLIST parts 2 -1 command_args)
+  list(GET parts 2 joined_args)
+  string(REPLACE "^" ";" command_args "${joined_args}")
   add_test(NAME app_rejects_${name} COMMAND ${EXPECT_FAILURE} 2 "${expected}" ${GLSKIN_BIN} ${command_args})
 endforeach()
 
