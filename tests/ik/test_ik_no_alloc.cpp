@@ -1,1 +1,72 @@
+// A solve with a reused workspace allocates nothing: a counting global operator new proves it.
+#include "anim/ik/ik.hpp"
+
 #include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <new>
+
+namespace {
+size_t g_allocations = 0;
+void* counted(std::size_t size) {
+  ++g_allocations;
+  if (void* p = std::malloc(size ? size : 1)) return p;
+  throw std::bad_alloc();
+}
+}  // namespace
+
+void* operator new(std::size_t size) {
+  return counted(size);
+}
+void* operator new[](std::size_t size) {
+  return counted(size);
+}
+void operator delete(void* p) noexcept {
+  std::free(p);
+}
+void operator delete[](void* p) noexcept {
+  std::free(p);
+}
+void operator delete(void* p, std::size_t) noexcept {
+  std::free(p);
+}
+void operator delete[](void* p, std::size_t) noexcept {
+  std::free(p);
+}
+
+namespace {
+
+using namespace glskin;
+using namespace glskin::anim::ik;
+
+TEST(NoAlloc, SolvesAllocateNothingAfterTheFirst) {
+  const int n = 8;
+  Chain chain;
+  std::vector<scene::Transform> local(n);
+  for (int i = 0; i < n; ++i) {
+    chain.nodes.push_back(i);
+    local[i].translation = glm::vec3(0.0f, i > 0 ? 0.5f : 0.0f, 0.0f);
+    local[i].rotation = glm::angleAxis(0.2f, glm::normalize(glm::vec3(1.0f, 0.3f * i, 0.5f)));
+  }
+  chain.limits.assign(n, JointLimit{});
+  chain.limits[3] = hinge_limit(local[3].rotation, glm::vec3(1, 0, 0), -1.0f, 1.0f);
+  chain.limits[5] = cone_twist_limit(local[5].rotation, glm::vec3(0, 1, 0), 0.8f, -0.5f, 0.5f);
+  const std::vector<scene::Transform> start = local;
+  Workspace ws;
+  Target t{glm::vec3(1.0f, 1.5f, 0.5f), true, glm::angleAxis(0.5f, glm::vec3(0, 0, 1)), true,
+           glm::vec3(0, 0, 5)};
+  Options o;
+  o.weight = 0.7f;
+  for (Solver s : {Solver::Ccd, Solver::Fabrik, Solver::JacobianTranspose, Solver::JacobianPseudoInverse,
+                   Solver::JacobianDls}) {
+    local = start;
+    solve_chain(chain, local, glm::mat4(1.0f), t, s, o, ws);  // warm-up: the workspace grows
+    local = start;                                            // same size: copy-assignment reuses the storage
+    const size_t before = g_allocations;
+    const Result r = solve_chain(chain, local, glm::mat4(1.0f), t, s, o, ws);
+    EXPECT_EQ(g_allocations, before) << solver_name(s);
+    EXPECT_GT(r.iterations, 0);
+  }
+}
+
+}  // namespace

@@ -59,7 +59,7 @@ struct Options {
   float damping = 0.05f;            // DLS λ, as a fraction of the chain length
   float max_step = 0.25f;           // Jacobian: the task-space error per step is clamped to this fraction
                                     // of the chain length (Buss 2004, "clamping the error")
-  float max_joint_step = 0.5f;      // Jacobian and CCD: largest rotation of one joint per step, radians
+  float max_joint_step = 0.5f;      // Jacobian: largest rotation of one joint per step, radians
   float orientation_weight = 1.0f;  // length per radian of orientation error, × the chain length
   float weight = 1.0f;              // blend with the incoming pose: 0 = unchanged, 1 = the solved pose
 };
