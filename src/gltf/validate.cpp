@@ -3,8 +3,10 @@
 #include "gltf/error.hpp"
 #include "gltf/layout.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
 #include <initializer_list>
 #include <string>
 
@@ -33,6 +35,12 @@ const char* singular(const char* array) {
   if (a == "cameras") return "camera";
   if (a == "scenes") return "scene";
   return array;
+}
+
+std::string number_text(double d) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%g", d);
+  return text;
 }
 
 std::string type_name(const json& v) {
@@ -196,16 +204,14 @@ class Checker {
     }
     if (!a->is_array()) fail(where, "expected an array, got " + type_name(*a));
     if (a->size() < min_items) fail(where, "expected at least " + std::to_string(min_items) + " element(s)");
-    std::vector<char> seen(unique ? count(array) : 0, 0);
-    for (size_t i = 0; i < a->size(); ++i) {
-      const int64_t index = index_value((*a)[i], ptr(where, i), array);
-      if (unique) {
-        if (seen[index])
-          fail(ptr(where, i),
-               std::string(singular(array)) + " " + std::to_string(index) + " is listed twice");
-        seen[index] = 1;
-      }
-    }
+    std::vector<std::pair<int64_t, size_t>> listed;  // (index, position): sorted to find repeats
+    for (size_t i = 0; i < a->size(); ++i) listed.emplace_back(index_value((*a)[i], ptr(where, i), array), i);
+    if (!unique) return;
+    std::sort(listed.begin(), listed.end());
+    for (size_t i = 1; i < listed.size(); ++i)
+      if (listed[i].first == listed[i - 1].first)
+        fail(ptr(where, listed[i].second),
+             std::string(singular(array)) + " " + std::to_string(listed[i].first) + " is listed twice");
   }
 
   bool opt_string(const json& o, const std::string& at, const char* key) {
@@ -234,7 +240,7 @@ class Checker {
     const double d = as_number(*v, ptr(at, key));
     if (exclusive ? !(d > min) : !(d >= min))
       fail(ptr(at, key), "value " + v->dump() + " must be " + (exclusive ? "greater than " : "at least ") +
-                             std::to_string(min));
+                             number_text(min));
     if (out) *out = d;
     return true;
   }

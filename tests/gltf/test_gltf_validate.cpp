@@ -5,6 +5,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <limits>
 #include <random>
 
@@ -563,6 +565,61 @@ TEST(GltfValidate, MutatedFilesGiveAnErrorOrLoad) {
     }
   }
   EXPECT_GT(errors, 1000);  // most mutations break something; the rest loaded without a crash
+}
+
+// Structural mutations: any value anywhere in the document replaced by an odd value of another type
+// or range. The loader must refuse each with a pointer error (or load it) and never crash.
+TEST(GltfValidate, StructuralMutationsGiveAPointerErrorOrLoad) {
+  json base = skinned_triangle();
+  base["materials"] = json::array({{{"pbrMetallicRoughness", {{"baseColorTexture", {{"index", 0}}}}}}});
+  base["textures"] = json::array({{{"source", 0}, {"sampler", 0}}});
+  base["samplers"] = json::array({{{"magFilter", 9729}}});
+  base["images"] = json::array({{{"bufferView", 0}, {"mimeType", "image/png"}}});
+  base["meshes"][0]["primitives"][0]["material"] = 0;
+  base["cameras"] =
+      json::array({{{"type", "perspective"}, {"perspective", {{"yfov", 0.5}, {"znear", 0.1}}}}});
+  ASSERT_EQ(load_json(base).error, "");
+  const json flat = base.flatten();
+  std::vector<std::string> paths;
+  for (auto it = flat.begin(); it != flat.end(); ++it)
+    if (it.key().find("/uri") == std::string::npos) paths.push_back(it.key());
+  const std::vector<json> odd = {-1,
+                                 0,
+                                 1,
+                                 2,
+                                 3,
+                                 7,
+                                 255,
+                                 65536,
+                                 2147483647,
+                                 4294967295ull,
+                                 -2147483648ll,
+                                 2.5,
+                                 1e300,
+                                 "x",
+                                 json::array(),
+                                 json::object(),
+                                 nullptr,
+                                 true};
+  std::mt19937 rng(99);
+  int errors = 0;
+  for (int round = 0; round < 1500; ++round) {
+    json doc = base;
+    for (int edits = 1 + rng() % 2; edits > 0; --edits) {
+      std::string path = paths[rng() % paths.size()];
+      if (rng() % 4 == 0 && path.rfind('/') > 0) path = path.substr(0, path.rfind('/'));  // a container
+      // A second edit under a container the first one replaced has nowhere to go: skip it.
+      if (doc.contains(json::json_pointer(path))) doc[json::json_pointer(path)] = odd[rng() % odd.size()];
+    }
+    const Loaded l = load_json(doc);
+    if (l.error.empty()) continue;
+    ++errors;
+    if (std::getenv("GLSKIN_PRINT_ERRORS")) std::printf("%s\n", l.error.c_str());
+    // "test.gltf: /pointer: reason": every structural error names where it is.
+    EXPECT_EQ(l.error.rfind("test.gltf: /", 0), 0u) << l.error;
+    EXPECT_EQ(l.error.find('\n'), std::string::npos) << l.error;
+  }
+  EXPECT_GT(errors, 700);
 }
 
 }  // namespace
