@@ -61,6 +61,11 @@ TEST(Solvers, UnreachableTargetsGiveAStraightChainPointingAtThem) {
       SCOPED_TRACE(std::string(solver_name(s)) + " n=" + std::to_string(n));
       EXPECT_FALSE(r.reached);
       EXPECT_NE(r.status, Status::Reached);
+      // The stall rule ends the solve long before the iteration budget.
+      if (s != Solver::TwoBone) {
+        EXPECT_EQ(r.status, Status::Stalled);
+      }
+      EXPECT_LT(r.iterations, 50);
       for (const glm::vec3& p : positions(c)) {
         const glm::vec3 off = p - root;
         EXPECT_LE(glm::length(off - glm::dot(off, dir) * dir), 2e-3f * length);  // on the line
@@ -216,6 +221,44 @@ TEST(Solvers, NonUniformScaleStillConverges) {
     c.local[c.chain.nodes[3]].scale = glm::vec3(0.9f, 1.2f, 1.1f);
     c.parent = c.parent * glm::scale(glm::mat4(1.0f), glm::vec3(1.0f, 1.3f, 0.9f));
     const glm::vec3 target = reachable_target(c, 600);
+    const Result r = solve_chain(c.chain, c.local, c.parent, Target{target}, s, options_for(s));
+    EXPECT_TRUE(r.reached) << solver_name(s);
+    EXPECT_LE(glm::length(tip(c) - target), 1e-4f * chain_length(c)) << solver_name(s);
+  }
+}
+
+// Step-size control: one Jacobian step turns no joint by more than max_joint_step.
+TEST(Solvers, JacobianStepsRespectTheJointStepLimit) {
+  for (Solver s : {Solver::JacobianTranspose, Solver::JacobianPseudoInverse, Solver::JacobianDls}) {
+    const TestChain start = rig_chain(6, 13);
+    TestChain c = start;
+    Options o;
+    o.max_iterations = 1;
+    o.max_joint_step = 0.05f;
+    o.max_step = 10.0f;  // no clamping of the task-space error: only the joint limit holds the step
+    const glm::vec3 target = positions(c).front() + glm::vec3(0.5f, 0.2f, -0.4f);
+    const Result r = solve_chain(c.chain, c.local, c.parent, Target{target}, s, o);
+    EXPECT_EQ(r.iterations, 1);
+    float largest = 0.0f;
+    for (int node : c.chain.nodes) {
+      const float turned =
+          2.0f *
+          std::acos(std::min(1.0f, std::abs(glm::dot(c.local[node].rotation, start.local[node].rotation))));
+      largest = std::max(largest, turned);
+      EXPECT_LE(turned, 0.05f + 1e-4f) << solver_name(s);
+    }
+    EXPECT_GT(largest, 0.01f) << solver_name(s);  // it did move
+  }
+}
+
+// A mirroring root parent (negative determinant, as some exporters write for a left side): still exact.
+TEST(Solvers, MirroredParentStillReaches) {
+  const Solver all[] = {Solver::TwoBone, Solver::Ccd, Solver::Fabrik, Solver::JacobianPseudoInverse,
+                        Solver::JacobianDls};
+  for (Solver s : all) {
+    TestChain c = rig_chain(3, 21);
+    c.parent = c.parent * glm::scale(glm::mat4(1.0f), glm::vec3(-1.0f, 1.0f, 1.0f));
+    const glm::vec3 target = reachable_target(c, 2100);
     const Result r = solve_chain(c.chain, c.local, c.parent, Target{target}, s, options_for(s));
     EXPECT_TRUE(r.reached) << solver_name(s);
     EXPECT_LE(glm::length(tip(c) - target), 1e-4f * chain_length(c)) << solver_name(s);
