@@ -197,4 +197,19 @@ TEST(BlendEvaluator, AdditiveWaveOnTheWalk) {
   expect_same(masked.evaluate(1.0f).local[kShoulder], asset.nodes[kShoulder].rest);
 }
 
+TEST(BlendEvaluator, BadInputIsAValue) {
+  const scene::Asset asset = robot();
+  anim::BlendOptions o;
+  o.blend = {{kWalk, 1.0f}, {42, 1.0f}};
+  anim::BlendEvaluator ev;
+  EXPECT_EQ(ev.init(asset, o), "animation 42 out of range");
+  EXPECT_EQ(ev.evaluate(1.0f).world.size(), 0u);  // not initialized: an empty pose, no crash
+  o = {};
+  o.clip = kWalk;
+  o.root_motion = true;
+  ASSERT_EQ(ev.init(asset, o), "");
+  const anim::Pose& p = ev.evaluate(NAN);
+  for (const glm::mat4& m : p.world) EXPECT_TRUE(std::isfinite(m[3].x) && std::isfinite(m[3].z));
+}
+
 }  // namespace

@@ -107,6 +107,7 @@ PlanarMotion BlendEvaluator::crossfade_motion(float time) {
 
 const Pose& BlendEvaluator::evaluate(float time) {
   if (!asset_) return pose_;
+  if (!std::isfinite(time)) time = 0.0f;
   // Layer times and weights.
   if (options_.has_crossfade) {
     const CrossFadeState s = crossfade_at(options_.crossfade, layers_[0].duration, layers_[1].duration, time);

@@ -37,7 +37,10 @@ PlaybackEvents advance(Playback& p, float duration, float dt) {
         ++events.wraps;
       }
       p.time = static_cast<float>(t < 0.0 ? 0.0 : t);
-      if (p.time >= duration) p.time = 0.0f;  // a double just below duration rounding up in float
+      if (p.time >= duration) {  // a double just below duration rounding up in float
+        p.time = 0.0f;
+        ++events.wraps;
+      }
       break;
     }
     case PlayMode::Once: {
