@@ -444,6 +444,68 @@ TEST(GltfDecode, AnimationInterpolationsQuantizedRotationsAndWeights) {
   EXPECT_EQ(l.asset.meshes[0].weights, (std::vector<float>{0, 0}));  // defaulted: one per target
 }
 
+// NORMAL as normalized BYTE / SHORT and TEXCOORD_0 as plain BYTE (KHR_mesh_quantization).
+TEST(GltfDecode, QuantizedNormalsAndTexcoords) {
+  Bin bin;
+  const size_t n8 = bin.add(std::vector<int8_t>{0, 127, 0, 0, -127, 0, 0, 0});        // stride 4
+  const size_t n16 = bin.add(std::vector<int16_t>{0, 0, -32767, 0, 32767, 0, 0, 0});  // stride 8
+  const size_t uv = bin.add(std::vector<int8_t>{-3, 4, 5, -6});
+  const size_t pos = bin.add(std::vector<float>(6, 0.0f));
+  json doc = empty_document();
+  doc["extensionsRequired"] = {"KHR_mesh_quantization"};
+  doc["extensionsUsed"] = {"KHR_mesh_quantization"};
+  const int a_n8 = add_accessor(doc, n8, 8, 5120, 2, "VEC3", true, 4);
+  const int a_n16 = add_accessor(doc, n16, 16, 5122, 2, "VEC3", true, 8);
+  const int a_uv = add_accessor(doc, uv, 4, 5120, 2, "VEC2");
+  const int a_pos = add_accessor(doc, pos, 24, 5126, 2, "VEC3");
+  doc = with_buffer(doc, bin);
+  doc["meshes"] = json::array(
+      {{{"primitives",
+         json::array({{{"attributes", {{"POSITION", a_pos}, {"NORMAL", a_n8}, {"TEXCOORD_0", a_uv}}}},
+                      {{"attributes", {{"POSITION", a_pos}, {"NORMAL", a_n16}}}}})}}});
+  const Loaded l = load_json(doc);
+  ASSERT_EQ(l.error, "");
+  const auto& p0 = l.asset.meshes[0].primitives[0];
+  EXPECT_EQ(p0.normals, (std::vector<glm::vec3>{{0, 1, 0}, {-1, 0, 0}}));
+  EXPECT_EQ(p0.texcoords0, (std::vector<glm::vec2>{{-3, 4}, {5, -6}}));
+  EXPECT_EQ(l.asset.meshes[0].primitives[1].normals, (std::vector<glm::vec3>{{0, 0, -1}, {1, 0, 0}}));
+}
+
+// A CUBICSPLINE weights sampler holds 3 x keys x targets scalars.
+TEST(GltfDecode, CubicSplineMorphWeights) {
+  Bin bin;
+  const size_t pos = bin.add(std::vector<float>(9, 0.0f));
+  const size_t times = bin.add(std::vector<float>{0, 1});
+  std::vector<float> out(12);
+  for (int i = 0; i < 12; ++i) out[i] = float(i);
+  const size_t w = bin.add(out);
+  json doc = empty_document();
+  add_accessor(doc, pos, 36, 5126, 3, "VEC3");
+  add_accessor(doc, times, 8, 5126, 2, "SCALAR");
+  add_accessor(doc, w, 48, 5126, 12, "SCALAR");
+  doc = with_buffer(doc, bin);
+  doc["meshes"] = json::array(
+      {{{"primitives", json::array({{{"attributes", {{"POSITION", 0}}},
+                                     {"targets", json::array({{{"POSITION", 0}}, {{"POSITION", 0}}})}}})},
+        {"weights", {0.5, 0.25}}}});
+  doc["nodes"] = json::array({{{"mesh", 0}}});
+  doc["animations"] = json::array(
+      {{{"samplers", json::array({{{"input", 1}, {"output", 2}, {"interpolation", "CUBICSPLINE"}}})},
+        {"channels", json::array({{{"sampler", 0}, {"target", {{"node", 0}, {"path", "weights"}}}}})}}});
+  const Loaded l = load_json(doc);
+  ASSERT_EQ(l.error, "");
+  EXPECT_EQ(l.asset.meshes[0].weights, (std::vector<float>{0.5f, 0.25f}));
+  const scene::Sampler& s = l.asset.animations[0].samplers[0];
+  EXPECT_EQ(s.components, 2);
+  EXPECT_EQ(s.values, out);
+  // The same output with 3 targets no longer matches 3 x 2 keys x 3.
+  doc["meshes"][0]["primitives"][0]["targets"].push_back({{"POSITION", 0}});
+  doc["meshes"][0]["weights"] = {0.5, 0.25, 0};
+  EXPECT_EQ(load_json(doc).error,
+            "test.gltf: /animations/0/samplers/0/output: accessor 2 has 12 elements, expected 18 (2 keys x 9 "
+            "per key)");
+}
+
 // A 2x1 24-bit BMP (bottom-up rows, BGR): red, green.
 std::vector<uint8_t> tiny_bmp() {
   std::vector<uint8_t> b = {'B', 'M', 62, 0, 0, 0, 0, 0, 0, 0, 54, 0, 0, 0,  // file header,
