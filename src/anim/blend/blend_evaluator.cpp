@@ -91,7 +91,8 @@ PlanarMotion BlendEvaluator::crossfade_motion(float time) {
   PlanarMotion m = from.motion.travelled(at(fade.start).from_time);
   const float fade_end = fade.start + std::max(fade.duration, 0.0f);
   const float until = std::min(time, fade_end);
-  const int steps = static_cast<int>(std::ceil((until - fade.start) / kFadeStep));
+  // Bounded, so a fade of hours costs a bounded (if long) evaluate: the steps just get longer.
+  const int steps = static_cast<int>(std::min(std::ceil((until - fade.start) / kFadeStep), 100000.0f));
   CrossFadeState a = at(fade.start);
   for (int i = 1; i <= steps; ++i) {
     const float t = i == steps ? until : fade.start + i * (until - fade.start) / steps;

@@ -1,5 +1,6 @@
 #include "anim/blend/playback.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace glskin::anim {
@@ -29,7 +30,7 @@ PlaybackEvents advance(Playback& p, float duration, float dt) {
   switch (p.mode) {
     case PlayMode::Loop: {
       const double x = static_cast<double>(p.time) + step;
-      const double k = std::floor(x / duration);
+      const double k = std::clamp(std::floor(x / duration), -1e9, 1e9);  // fits the int count
       events.wraps = static_cast<int>(k);
       double t = x - k * duration;
       if (t >= duration) {
@@ -62,7 +63,7 @@ PlaybackEvents advance(Playback& p, float duration, float dt) {
       const double d = duration;
       const double u = p.direction >= 0 ? p.time : 2.0 * d - p.time;
       const double v = u + step;
-      events.bounces = static_cast<int>(std::fabs(std::floor(v / d) - std::floor(u / d)));
+      events.bounces = static_cast<int>(std::fmin(std::fabs(std::floor(v / d) - std::floor(u / d)), 1e9));
       double m = std::fmod(v, 2.0 * d);
       if (m < 0.0) m += 2.0 * d;
       if (m < d) {

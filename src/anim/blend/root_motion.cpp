@@ -3,6 +3,7 @@
 #include "anim/blend/local_sampler.hpp"
 #include "anim/sample.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -160,7 +161,8 @@ PlanarMotion RootMotion::ground(float clip_time) {
 
 PlanarMotion RootMotion::travelled(float t) {
   if (!asset_ || !(duration_ > 0.0f) || !std::isfinite(t)) return {};
-  const double loops = std::floor(static_cast<double>(t) / duration_);
+  // Clamped so the loop count fits an int (2³¹ loops of any clip is beyond any sensible clock).
+  const double loops = std::clamp(std::floor(static_cast<double>(t) / duration_), -1e9, 1e9);
   float within = static_cast<float>(t - loops * duration_);
   within = std::fmin(std::fmax(within, 0.0f), duration_);
   return compose(power(loop_, static_cast<int>(loops)), compose(ground(within), start_inverse_));
