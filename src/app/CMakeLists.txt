@@ -16,4 +16,4 @@ add_executable(glskin
   cmd_view.cpp
 )
 target_compile_definitions(glskin PRIVATE GLSKIN_VERSION="${PROJECT_VERSION}")
-target_link_libraries(glskin PRIVATE glskin_gltf glskin_anim glskin_skin glskin_gpu glskin_context glskin_image)
+target_link_libraries(glskin PRIVATE glskin_gltf glskin_anim glskin_skin glskin_gpu glskin_context glskin_image glskin_viewer glskin_demo)

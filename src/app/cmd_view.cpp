@@ -1,8 +1,78 @@
-// glskin view: not written yet.
+// glskin view: the interactive viewer (src/viewer); this file only parses the command line.
+#include "app/cli.hpp"
 #include "app/commands.hpp"
+#include "viewer/viewer.hpp"
+
+#include <cstdio>
+#include <string>
 
 namespace glskin::app {
+namespace {
 
-int run_view(const Args&) { return fail_usage("view", "not available in this build yet"); }
+const CommandSpec kSpec = {
+    "view",
+    "[MODEL] [options]",
+    "Opens a glTF model in a window (GLFW, OpenGL 3.3 core, Dear ImGui): orbit/pan/zoom, play and scrub\n"
+    "its animations, skeleton, joint picking, wireframe, normals, stats, screenshots (P). Press H in the\n"
+    "window for the keys. Needs a display; 'glskin render' draws frames headless. Drop a file on the\n"
+    "window to open it.",
+    {
+        {"animation", "INDEX|NAME", "animation to start with (default 0; 'none' = rest pose)"},
+        {"joint", "NAME|NODE", "pick this joint at the start (its axes and TRS are shown)"},
+        {"size", "WxH", "window size in pixels (default 1280x800)"},
+        {"background", "RRGGBB", "background colour, sRGB hex (default 30343c, as render)"},
+        {"demo", "NAME", "show one of the lecture demos instead of a model (not yet)"},
+        {"time", "T", "start paused at T seconds (as render --time)"},
+        {"exit-after-frames", "N", "render N frames, then exit 0 (scripting and tests)"},
+        {"screenshot", "PATH",
+         "write the last frame's back buffer to PATH before the swap (implies "
+         "--exit-after-frames 1 unless given)"},
+        {"no-ui", "", "no panel and no skeleton: the picture 'glskin render' makes"},
+        {"then-open", "PATH", "after the first frame, open PATH as if it had been dropped (tests)"},
+        {"then-size", "WxH", "after the first frame, resize the window (tests)"},
+        {"quiet", "", "print nothing but errors"},
+    },
+    0,
+    1};
+
+}  // namespace
+
+int run_view(const Args& args) {
+  ParsedArgs opt;
+  if (std::string e = parse_args(kSpec, args, opt); !e.empty()) return fail_usage("view", e);
+  if (opt.help_requested()) {
+    std::printf("%s", help_text(kSpec).c_str());
+    return 0;
+  }
+  viewer::ViewerOptions options;
+  if (!opt.positional().empty()) options.model = opt.positional()[0];
+  if (auto d = opt.value("demo"))
+    return fail_usage("view", "--demo " + *d +
+                                  ": not yet: the lecture demos are not hooked into the viewer; "
+                                  "'glskin demo " +
+                                  *d + "' renders them headless");
+  options.animation = opt.value_or("animation", "");
+  options.joint = opt.value_or("joint", "");
+  if (auto s = opt.value("size"); s && !parse_size(*s, options.width, options.height))
+    return fail_usage("view", "--size " + *s + ": expected WxH, e.g. 1280x800 (1 to 16384 each)");
+  if (auto s = opt.value("then-size"); s && !parse_size(*s, options.then_width, options.then_height))
+    return fail_usage("view", "--then-size " + *s + ": expected WxH, e.g. 333x207");
+  if (auto c = opt.value("background"); c && !parse_rgb_hex(*c, options.background))
+    return fail_usage("view", "--background " + *c + ": expected a hex colour RRGGBB");
+  if (auto t = opt.value("time")) {
+    float time = 0.0f;
+    if (!parse_float(*t, time)) return fail_usage("view", "--time " + *t + ": expected a time in seconds");
+    options.time = time;
+  }
+  if (auto n = opt.value("exit-after-frames");
+      n && (!parse_int(*n, options.exit_after_frames) || options.exit_after_frames < 1))
+    return fail_usage("view", "--exit-after-frames " + *n + ": expected a frame count of 1 or more");
+  options.screenshot = opt.value_or("screenshot", "");
+  if (!options.screenshot.empty() && options.exit_after_frames == 0) options.exit_after_frames = 1;
+  options.then_open = opt.value_or("then-open", "");
+  options.no_ui = opt.has("no-ui");
+  options.quiet = opt.has("quiet");
+  return viewer::run_viewer(options);
+}
 
 }  // namespace glskin::app

@@ -1,1 +1,23 @@
-# glskin_viewer: the interactive viewer (to be written)
+# glskin_viewer: the interactive viewer (`glskin view`): a GLFW window context, Dear ImGui panel,
+# orbit camera, skeleton/normal overlays, screenshots and the app loop.
+#
+# The window context lives here rather than in src/context so that glskin_context (used by every
+# headless path and test) never links GLFW. Neither GLFW nor ImGui's OpenGL3 backend links libGL:
+# both dlopen libGL.so.1 at run time, so the link-order trap (DESIGN.md) does not reach OSMesa.
+pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
+
+add_library(glskin_viewer STATIC
+  glfw_window.cpp
+  orbit_camera.cpp
+  playback.cpp
+  model_state.cpp
+  skeleton_overlay.cpp
+  normals_overlay.cpp
+  screenshot.cpp
+  panel.cpp
+  viewer.cpp
+)
+target_link_libraries(glskin_viewer
+  PUBLIC glskin_options glskin_gltf glskin_anim glskin_skin glskin_gpu glskin_context glskin_image
+  PRIVATE glfw PkgConfig::IMGUI
+)

@@ -1,0 +1,231 @@
+#include "viewer/panel.hpp"
+
+#include <imgui.h>
+#include <imgui_stdlib.h>
+#include <glm/gtc/quaternion.hpp>
+#include <glm/gtx/matrix_decompose.hpp>
+
+#include <cstdio>
+
+namespace glskin::viewer {
+namespace {
+
+const ImVec4 kErrorColor(1.0f, 0.45f, 0.4f, 1.0f);
+
+// Labels for nodes without a name; a fixed buffer, so listing joints allocates nothing.
+const char* node_label(const scene::Asset& asset, int node, char (&buffer)[96]) {
+  const std::string& name = asset.nodes[node].name;
+  if (name.empty())
+    std::snprintf(buffer, sizeof buffer, "node %d", node);
+  else
+    std::snprintf(buffer, sizeof buffer, "%s##%d", name.c_str(), node);
+  return buffer;
+}
+
+void trs_rows(const char* title, const glm::vec3& t, const glm::quat& r, const glm::vec3& s) {
+  ImGui::TextUnformatted(title);
+  ImGui::Text("  T % .4f % .4f % .4f", t.x, t.y, t.z);
+  ImGui::Text("  R % .4f % .4f % .4f % .4f (xyzw)", r.x, r.y, r.z, r.w);
+  ImGui::Text("  S % .4f % .4f % .4f", s.x, s.y, s.z);
+}
+
+void file_section(ViewState& state, const Model& model, Actions& actions) {
+  ImGui::TextWrapped("%s", model.asset ? model.path.c_str() : "(no model: drop a .gltf/.glb here)");
+  ImGui::SetNextItemWidth(-60.0f);
+  if (ImGui::InputText("##path", &state.path_field, ImGuiInputTextFlags_EnterReturnsTrue))
+    actions.open_path = true;
+  ImGui::SameLine();
+  if (ImGui::Button("Open")) actions.open_path = true;
+  if (!state.error.empty()) {
+    ImGui::PushStyleColor(ImGuiCol_Text, kErrorColor);
+    ImGui::TextWrapped("%s", state.error.c_str());
+    ImGui::PopStyleColor();
+  }
+}
+
+void timeline(Playback& playback) {
+  float t = playback.time();
+  ImGui::SetNextItemWidth(-1.0f);
+  const float lo = playback.start(),
+              hi = playback.end() > playback.start() ? playback.end() : playback.start() + 1.0f;
+  if (ImGui::SliderFloat("##time", &t, lo, hi, "%.3f s")) {
+    playback.playing = false;
+    playback.set_time(t);
+  }
+  // Key ticks under the slider: one line per key time, skipping keys that land on the same pixel.
+  const ImVec2 a = ImGui::GetItemRectMin(), b = ImGui::GetItemRectMax();
+  ImDrawList* draw = ImGui::GetWindowDrawList();
+  const float grab = 6.0f;  // half the slider grab, so ticks line up with where the grab centre goes
+  float last_x = -1e9f;
+  for (float key : playback.key_times()) {
+    const float x = a.x + grab + (key - lo) / (hi - lo) * (b.x - a.x - 2.0f * grab);
+    if (x - last_x < 1.0f) continue;
+    last_x = x;
+    draw->AddLine(ImVec2(x, b.y - 4.0f), ImVec2(x, b.y), IM_COL32(255, 200, 60, 255));
+  }
+}
+
+void animation_section(const Model& model, Playback& playback, Actions& actions) {
+  const scene::Asset& asset = *model.asset;
+  const int current = playback.animation();
+  const char* preview = current < 0 ? "(none)" : asset.animations[current].name.c_str();
+  char label[96];
+  if (current >= 0 && asset.animations[current].name.empty()) {
+    std::snprintf(label, sizeof label, "animation %d", current);
+    preview = label;
+  }
+  ImGui::SetNextItemWidth(-1.0f);
+  if (ImGui::BeginCombo("##animation", preview)) {
+    if (ImGui::Selectable("(none)", current < 0)) actions.select_animation = -1;
+    for (int i = 0; i < static_cast<int>(asset.animations.size()); ++i) {
+      const std::string& name = asset.animations[i].name;
+      if (name.empty())
+        std::snprintf(label, sizeof label, "animation %d##%d", i, i);
+      else
+        std::snprintf(label, sizeof label, "%s##%d", name.c_str(), i);
+      if (ImGui::Selectable(label, i == current)) actions.select_animation = i;
+    }
+    ImGui::EndCombo();
+  }
+  if (ImGui::Button(playback.playing ? "Pause" : "Play")) playback.playing = !playback.playing;
+  ImGui::SameLine();
+  if (ImGui::ArrowButton("##back", ImGuiDir_Left)) playback.step(-1);
+  ImGui::SameLine();
+  if (ImGui::ArrowButton("##forward", ImGuiDir_Right)) playback.step(1);
+  ImGui::SameLine();
+  ImGui::Checkbox("loop", &playback.loop);
+  ImGui::SameLine();
+  ImGui::Checkbox("bind pose", &playback.bind_pose);
+  ImGui::SetNextItemWidth(-60.0f);
+  ImGui::SliderFloat("speed", &playback.speed, 0.0f, 4.0f, "%.2fx");
+  timeline(playback);
+  ImGui::Text("%.3f / %.3f s, %zu keys", playback.time(), playback.end(), playback.key_times().size());
+}
+
+void display_section(ViewState& state) {
+  ImGui::Checkbox("skeleton", &state.show_skeleton);
+  ImGui::SameLine();
+  ImGui::Checkbox("axes", &state.show_axes);
+  ImGui::SameLine();
+  ImGui::Checkbox("wireframe", &state.wireframe);
+  ImGui::Checkbox("normals", &state.show_normals);
+  ImGui::SameLine();
+  ImGui::SetNextItemWidth(-1.0f);
+  ImGui::SliderFloat("##normal_length", &state.normal_length, 0.005f, 0.3f, "length %.3f");
+  // Only LBS exists in gpu::Renderer today; the combo is the hook for a second method.
+  int method = static_cast<int>(state.skinning);
+  ImGui::SetNextItemWidth(-1.0f);
+  ImGui::Combo("##skinning", &method, "skinning: linear blend (GPU)\0");
+  state.skinning = static_cast<SkinningMethod>(method);
+}
+
+void joint_section(ViewState& state, const Model& model, const anim::Pose& pose) {
+  const scene::Asset& asset = *model.asset;
+  char label[96];
+  const char* preview = "(click a joint)";
+  if (state.selected_joint >= static_cast<int>(model.joint_nodes.size())) state.selected_joint = -1;
+  if (state.selected_joint >= 0) preview = node_label(asset, model.joint_nodes[state.selected_joint], label);
+  ImGui::SetNextItemWidth(-1.0f);
+  if (ImGui::BeginCombo("##joint", preview)) {
+    if (ImGui::Selectable("(none)", state.selected_joint < 0)) state.selected_joint = -1;
+    for (int i = 0; i < static_cast<int>(model.joint_nodes.size()); ++i)
+      if (ImGui::Selectable(node_label(asset, model.joint_nodes[i], label), i == state.selected_joint))
+        state.selected_joint = i;
+    ImGui::EndCombo();
+  }
+  if (state.selected_joint < 0) return;
+  const int node = model.joint_nodes[state.selected_joint];
+  if (node >= static_cast<int>(pose.local.size())) return;
+  ImGui::Text("node %d, parent %d", node, asset.nodes[node].parent);
+  const scene::Transform& local = pose.local[node];
+  trs_rows("local", local.translation, local.rotation, local.scale);
+  glm::vec3 scale, translation, skew;
+  glm::quat rotation;
+  glm::vec4 perspective;
+  if (glm::decompose(pose.world[node], scale, rotation, translation, skew, perspective))
+    trs_rows("world", translation, rotation, scale);
+  else
+    ImGui::TextUnformatted("world: not decomposable (singular matrix)");
+}
+
+void stats_section(ViewState& state, const Model& model, Actions& actions) {
+  const Stats& s = state.stats;
+  ImGui::Text("evaluate %.1f us   frame %.2f ms   %.0f FPS", s.evaluate_us, s.frame_ms, s.fps);
+  ImGui::Text("%zu vertices  %zu triangles  %zu joints", model.vertex_count, model.triangle_count,
+              model.joint_count);
+  ImGui::Text("%dx%d  %s", s.width, s.height, s.backend.c_str());
+  ImGui::TextWrapped("%s", s.gl_renderer.c_str());
+  if (ImGui::Checkbox("vsync", &state.vsync)) actions.set_vsync = true;
+  ImGui::SameLine();
+  if (ImGui::Button("Screenshot (P)")) actions.screenshot = true;
+  ImGui::SameLine();
+  if (ImGui::Button("Frame (F)")) actions.frame_all = true;
+  if (!state.message.empty()) ImGui::TextWrapped("%s", state.message.c_str());
+}
+
+}  // namespace
+
+void draw_panel(ViewState& state, const Model& model, Playback& playback, const anim::Pose& pose,
+                Actions& actions) {
+  const ImVec2 display = ImGui::GetIO().DisplaySize;
+  ImGui::SetNextWindowPos(ImVec2(display.x - kPanelWidth, 0.0f), ImGuiCond_Always);
+  ImGui::SetNextWindowSize(ImVec2(kPanelWidth, display.y), ImGuiCond_Always);
+  if (!ImGui::Begin("glskin  (H: help, Tab: hide)", &state.show_panel,
+                    ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse)) {
+    ImGui::End();
+    return;
+  }
+  if (ImGui::CollapsingHeader("File", ImGuiTreeNodeFlags_DefaultOpen)) file_section(state, model, actions);
+  if (model.asset) {
+    if (ImGui::CollapsingHeader("Animation", ImGuiTreeNodeFlags_DefaultOpen))
+      animation_section(model, playback, actions);
+    if (ImGui::CollapsingHeader("Display", ImGuiTreeNodeFlags_DefaultOpen)) display_section(state);
+    if (ImGui::CollapsingHeader("Joint", ImGuiTreeNodeFlags_DefaultOpen)) joint_section(state, model, pose);
+  }
+  if (ImGui::CollapsingHeader("Stats", ImGuiTreeNodeFlags_DefaultOpen)) stats_section(state, model, actions);
+  ImGui::End();
+}
+
+void draw_help(ViewState& state) {
+  const ImVec2 size = ImGui::GetIO().DisplaySize;
+  ImGui::SetNextWindowPos(ImVec2(0.5f * size.x, 0.5f * size.y), ImGuiCond_Always, ImVec2(0.5f, 0.5f));
+  ImGui::SetNextWindowBgAlpha(0.9f);
+  if (!ImGui::Begin("Keys and mouse", &state.show_help,
+                    ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoCollapse)) {
+    ImGui::End();
+    return;
+  }
+  static const char* const kRows[][2] = {
+      {"left drag", "orbit"},
+      {"right / middle drag, shift+left", "pan"},
+      {"wheel", "zoom"},
+      {"left click", "pick the nearest joint"},
+      {"F", "frame all"},
+      {"Space", "play / pause"},
+      {"Left / Right", "step one frame (1/30 s)"},
+      {"Home", "rewind"},
+      {"L", "loop on / off"},
+      {"B", "bind pose on / off"},
+      {"K / X", "skeleton / joint axes"},
+      {"W / N", "wireframe / normals"},
+      {"P", "screenshot (glskin_view_NNNN.png)"},
+      {"V", "vsync on / off"},
+      {"Tab", "panel on / off"},
+      {"H, F1", "this help"},
+      {"Esc, Q", "quit"},
+      {"drop a file", "open it"},
+  };
+  if (ImGui::BeginTable("keys", 2)) {
+    for (const auto& row : kRows) {
+      ImGui::TableNextRow();
+      ImGui::TableSetColumnIndex(0);
+      ImGui::TextUnformatted(row[0]);
+      ImGui::TableSetColumnIndex(1);
+      ImGui::TextUnformatted(row[1]);
+    }
+    ImGui::EndTable();
+  }
+  ImGui::End();
+}
+
+}  // namespace glskin::viewer

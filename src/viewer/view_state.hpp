@@ -1,0 +1,49 @@
+// What the panel shows and changes, in one place: display toggles, the picked joint, the stats of the
+// last frame and the messages. The app loop owns it; the panel and the key bindings edit it.
+#pragma once
+
+#include <string>
+
+namespace glskin::viewer {
+
+// Skinning methods the viewer can switch between. gpu::Renderer has linear blend skinning only; a
+// second method (dual quaternions) plugs in here and in the panel's combo when the renderer has it.
+enum class SkinningMethod { Linear };
+
+struct Stats {
+  double evaluate_us = 0.0;   // CPU animation evaluation of the last frame
+  double frame_ms = 0.0;      // wall time between the last two frames
+  double fps = 0.0;           // frames over the last half second
+  int width = 0, height = 0;  // default framebuffer
+  std::string backend, gl_renderer, gl_version;
+};
+
+struct ViewState {
+  bool show_panel = true;
+  bool show_help = false;
+  bool show_skeleton = true;
+  bool show_axes = false;
+  bool wireframe = false;
+  bool show_normals = false;
+  float normal_length = 0.05f;  // fraction of the model's bounding radius
+  SkinningMethod skinning = SkinningMethod::Linear;
+  int selected_joint = -1;  // index into Model::joint_nodes
+  bool vsync = true;
+
+  Stats stats;
+  std::string path_field;  // the panel's file path text
+  std::string error;       // the last load error, shown until the next successful load
+  std::string message;     // the last screenshot path and the like
+};
+
+// Requests from the panel or the keys that the app loop carries out (they need the GL context, the
+// window or a load).
+struct Actions {
+  bool open_path = false;  // load ViewState::path_field
+  bool frame_all = false;
+  bool screenshot = false;
+  bool set_vsync = false;     // apply ViewState::vsync
+  int select_animation = -2;  // -2 = no change, -1 = none, else an index
+};
+
+}  // namespace glskin::viewer

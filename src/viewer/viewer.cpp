@@ -1,0 +1,536 @@
+// The app loop: events → playback → evaluate → draw (mesh, overlays) → blit → panel → screenshot → swap.
+#include "viewer/viewer.hpp"
+
+#include "gpu/debug_lines.hpp"
+#include "gpu/gl_api.hpp"
+#include "gpu/renderer.hpp"
+#include "image/png_io.hpp"
+#include "viewer/glfw_window.hpp"
+#include "viewer/model_state.hpp"
+#include "viewer/normals_overlay.hpp"
+#include "viewer/orbit_camera.hpp"
+#include "viewer/panel.hpp"
+#include "viewer/playback.hpp"
+#include "viewer/screenshot.hpp"
+#include "viewer/skeleton_overlay.hpp"
+#include "viewer/view_state.hpp"
+
+#include <GLFW/glfw3.h>
+#include <backends/imgui_impl_glfw.h>
+#include <backends/imgui_impl_opengl3.h>
+#include <imgui.h>
+
+#include <algorithm>
+#include <array>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <vector>
+
+namespace glskin::viewer {
+namespace {
+
+constexpr float kOrbitRadiansPerPixel = 0.008f;
+constexpr float kZoomPerWheelStep = 0.88f;
+constexpr float kPickPixels = 14.0f;
+constexpr float kClickPixels = 3.0f;  // a press that moves less than this is a click (pick), not a drag
+constexpr size_t kMaxNormalLines = 20000;
+
+// "" → 0 when the file has animations (else -1); "none"; an index; a name. -2 = no such animation.
+int resolve_animation(const scene::Asset& asset, const std::string& text) {
+  const int count = static_cast<int>(asset.animations.size());
+  if (text.empty()) return count > 0 ? 0 : -1;
+  if (text == "none") return -1;
+  char* end = nullptr;
+  const long number = std::strtol(text.c_str(), &end, 10);
+  if (end != text.c_str() && *end == '\0')
+    return number >= 0 && number < count ? static_cast<int>(number) : -2;
+  for (int i = 0; i < count; ++i)
+    if (asset.animations[i].name == text) return i;
+  return -2;
+}
+
+class App {
+ public:
+  explicit App(const ViewerOptions& options) : options_(options) {}
+  ~App();
+  int run();
+
+ private:
+  // GLFW callbacks (installed before ImGui's, which chain to them).
+  static void on_key(GLFWwindow* w, int key, int scancode, int action, int mods);
+  static void on_scroll(GLFWwindow* w, double dx, double dy);
+  static void on_drop(GLFWwindow* w, int count, const char** paths);
+  static App& from(GLFWwindow* w) { return *static_cast<App*>(glfwGetWindowUserPointer(w)); }
+
+  int open();
+  bool load(const std::string& path, const std::string& animation_text);
+  void select_animation(int index);
+  void frame_all();
+  void handle_keys();
+  void handle_mouse();
+  void draw_frame();
+  bool write_screenshot(const std::string& path);
+  void update_stats(double now);
+
+  const ViewerOptions& options_;
+  std::unique_ptr<GlfwWindow> window_;
+  gpu::GlApi gl_;
+  std::unique_ptr<gpu::Renderer> renderer_;
+  std::unique_ptr<gpu::DebugLines> skeleton_lines_;  // drawn on top of everything
+  std::unique_ptr<gpu::DebugLines> normal_lines_;    // depth-tested against the mesh
+  NormalsOverlay normals_;
+  bool imgui_ready_ = false;
+
+  Model model_;
+  Playback playback_;
+  OrbitCamera camera_;
+  bool camera_touched_ = false;  // false: the camera re-frames when the window's aspect changes
+  float model_radius_ = 1.0f;
+  ViewState state_;
+  Actions actions_;
+  image::Image screenshot_;
+  const anim::Pose* pose_ = nullptr;
+  const anim::Pose empty_pose_;  // what the panel gets before a model is loaded
+
+  std::array<int, 64> keys_{};  // key presses since the last frame (a fixed queue: no allocation)
+  int key_count_ = 0;
+  bool shift_held_ = false;
+  double scroll_ = 0.0;
+  std::vector<std::string> dropped_;
+
+  int drag_button_ = -1;
+  double press_x_ = 0, press_y_ = 0, last_x_ = 0, last_y_ = 0;
+  bool dragged_ = false;
+
+  int width_ = 0, height_ = 0;  // the default framebuffer
+  int view_width_ = 0;          // the 3D view: the window less the docked panel
+  double last_time_ = 0.0, fps_time_ = 0.0;
+  int fps_frames_ = 0;
+  bool quit_ = false;
+};
+
+App::~App() {
+  if (imgui_ready_) {
+    ImGui_ImplOpenGL3_Shutdown();
+    ImGui_ImplGlfw_Shutdown();
+    ImGui::DestroyContext();
+  }
+  // GL objects go before the context does.
+  normal_lines_.reset();
+  skeleton_lines_.reset();
+  renderer_.reset();
+}
+
+void App::on_key(GLFWwindow* w, int key, int, int action, int mods) {
+  App& app = from(w);
+  app.shift_held_ = (mods & GLFW_MOD_SHIFT) != 0;
+  if (action == GLFW_RELEASE) return;
+  if (app.key_count_ < static_cast<int>(app.keys_.size())) app.keys_[app.key_count_++] = key;
+}
+
+void App::on_scroll(GLFWwindow* w, double, double dy) {
+  from(w).scroll_ += dy;
+}
+
+void App::on_drop(GLFWwindow* w, int count, const char** paths) {
+  for (int i = 0; i < count; ++i) from(w).dropped_.emplace_back(paths[i]);
+}
+
+int App::open() {
+  std::string error;
+  window_ = create_window(options_.width, options_.height, "glskin view", &error);
+  if (!window_) {
+    std::fprintf(stderr, "glskin view: %s (no display? 'glskin render' draws frames headless)\n",
+                 error.c_str());
+    return 2;
+  }
+  if (std::string e = gpu::load_gl_api(gl_, reinterpret_cast<gpu::ProcLoader>(window_->proc_loader()));
+      !e.empty()) {
+    std::fprintf(stderr, "glskin view: glfw: %s\n", e.c_str());
+    return 2;
+  }
+  auto text = [&](GLenum name) {
+    const GLubyte* s = gl_.GetString(name);
+    return std::string(s ? reinterpret_cast<const char*>(s) : "unknown");
+  };
+  state_.stats.backend = "glfw (OpenGL " + std::to_string(gl_.major_version) + "." +
+                         std::to_string(gl_.minor_version) + " core)";
+  state_.stats.gl_renderer = text(GL_RENDERER);
+  state_.stats.gl_version = text(GL_VERSION);
+  renderer_ = std::make_unique<gpu::Renderer>(gl_);
+  skeleton_lines_ = std::make_unique<gpu::DebugLines>(gl_);
+  normal_lines_ = std::make_unique<gpu::DebugLines>(gl_);
+
+  GLFWwindow* w = window_->handle();
+  glfwSetWindowUserPointer(w, this);
+  glfwSetKeyCallback(w, on_key);
+  glfwSetScrollCallback(w, on_scroll);
+  glfwSetDropCallback(w, on_drop);
+
+  IMGUI_CHECKVERSION();
+  ImGui::CreateContext();
+  ImGui::GetIO().IniFilename = nullptr;  // no imgui.ini left in whatever folder the viewer ran from
+  ImGui::StyleColorsDark();
+  // The OpenGL3 backend loads its own GL functions (imgl3w: dlopen libGL.so.1, glXGetProcAddress),
+  // which is the same libGL GLFW's context came from; nothing of it is linked at build time.
+  if (!ImGui_ImplGlfw_InitForOpenGL(w, true) || !ImGui_ImplOpenGL3_Init("#version 330 core")) {
+    std::fprintf(stderr, "glskin view: Dear ImGui could not initialise its OpenGL 3 backend\n");
+    return 2;
+  }
+  imgui_ready_ = true;
+  if (options_.no_ui) state_.show_panel = false;
+  state_.vsync = window_->vsync();
+  window_->framebuffer_size(width_, height_);
+  view_width_ = state_.show_panel ? std::max(1, width_ - static_cast<int>(kPanelWidth)) : width_;
+  return 0;
+}
+
+bool App::load(const std::string& path, const std::string& animation_text) {
+  Model next;
+  std::string error = load_model_file(path, next);
+  int animation = -1;
+  if (error.empty()) {
+    animation = resolve_animation(*next.asset, animation_text);
+    if (animation == -2) error = path + ": --animation '" + animation_text + "': no such animation";
+  }
+  if (error.empty()) {
+    if (std::string e = renderer_->upload(*next.asset); !e.empty()) {
+      error = path + ": " + e;
+      // The renderer dropped the old asset's buffers; put them back so the old model still draws.
+      if (model_.asset) renderer_->upload(*model_.asset);
+    }
+  }
+  if (!error.empty()) {
+    state_.error = error;
+    if (!options_.quiet) std::fprintf(stderr, "glskin view: %s\n", error.c_str());
+    return false;
+  }
+  model_ = std::move(next);
+  state_.error.clear();
+  state_.path_field = path;
+  state_.selected_joint = -1;
+  glfwSetWindowTitle(window_->handle(),
+                     ("glskin view: " + std::filesystem::path(path).filename().string()).c_str());
+  for (const std::string& warning : model_.asset->warnings)
+    if (!options_.quiet) std::fprintf(stderr, "warning: %s\n", warning.c_str());
+  select_animation(animation);
+  frame_all();
+  return true;
+}
+
+void App::select_animation(int index) {
+  playback_.select(*model_.asset, index);
+  pose_ = &model_.evaluator->evaluate(playback_.evaluated_animation(), playback_.time());
+}
+
+void App::frame_all() {
+  glm::vec3 lo(0.0f), hi(0.0f);
+  // As `render --camera auto`: the bounds over the whole clip; nothing to bound frames the origin.
+  if (!model_bounds(model_, playback_.animation(), lo, hi)) lo = hi = glm::vec3(0.0f);
+  camera_.frame(lo, hi, height_ > 0 ? static_cast<float>(view_width_) / height_ : 1.0f);
+  model_radius_ = std::max(0.5f * glm::length(hi - lo), 1e-3f);
+  camera_touched_ = false;
+}
+
+void App::handle_keys() {
+  const bool typing = imgui_ready_ && ImGui::GetIO().WantCaptureKeyboard;
+  for (int i = 0; i < key_count_; ++i) {
+    if (typing) break;
+    switch (keys_[i]) {
+      case GLFW_KEY_SPACE:
+        if (!playback_.loop && playback_.time() >= playback_.end()) playback_.set_time(playback_.start());
+        playback_.playing = !playback_.playing;
+        break;
+      case GLFW_KEY_LEFT:
+        playback_.step(-1);
+        break;
+      case GLFW_KEY_RIGHT:
+        playback_.step(1);
+        break;
+      case GLFW_KEY_HOME:
+        playback_.set_time(playback_.start());
+        break;
+      case GLFW_KEY_L:
+        playback_.loop = !playback_.loop;
+        break;
+      case GLFW_KEY_B:
+        playback_.bind_pose = !playback_.bind_pose;
+        break;
+      case GLFW_KEY_F:
+        actions_.frame_all = true;
+        break;
+      case GLFW_KEY_P:
+        actions_.screenshot = true;
+        break;
+      case GLFW_KEY_K:
+        state_.show_skeleton = !state_.show_skeleton;
+        break;
+      case GLFW_KEY_X:
+        state_.show_axes = !state_.show_axes;
+        break;
+      case GLFW_KEY_W:
+        state_.wireframe = !state_.wireframe;
+        break;
+      case GLFW_KEY_N:
+        state_.show_normals = !state_.show_normals;
+        break;
+      case GLFW_KEY_V:
+        state_.vsync = !state_.vsync;
+        actions_.set_vsync = true;
+        break;
+      case GLFW_KEY_TAB:
+        state_.show_panel = !state_.show_panel;
+        break;
+      case GLFW_KEY_H:
+      case GLFW_KEY_F1:
+        state_.show_help = !state_.show_help;
+        break;
+      case GLFW_KEY_ESCAPE:
+      case GLFW_KEY_Q:
+        quit_ = true;
+        break;
+      default:
+        break;
+    }
+  }
+  key_count_ = 0;
+}
+
+void App::handle_mouse() {
+  GLFWwindow* w = window_->handle();
+  const bool ui_mouse = imgui_ready_ && ImGui::GetIO().WantCaptureMouse;
+  double x = 0, y = 0;
+  glfwGetCursorPos(w, &x, &y);
+  if (scroll_ != 0.0 && !ui_mouse) {
+    camera_.zoom(std::pow(kZoomPerWheelStep, static_cast<float>(scroll_)));
+    camera_touched_ = true;
+  }
+  scroll_ = 0.0;
+
+  if (drag_button_ < 0) {
+    // A drag starts only on a press outside the panel.
+    for (int button : {GLFW_MOUSE_BUTTON_LEFT, GLFW_MOUSE_BUTTON_RIGHT, GLFW_MOUSE_BUTTON_MIDDLE})
+      if (glfwGetMouseButton(w, button) == GLFW_PRESS && !ui_mouse) {
+        drag_button_ = button;
+        press_x_ = last_x_ = x;
+        press_y_ = last_y_ = y;
+        dragged_ = false;
+        break;
+      }
+    return;
+  }
+  if (glfwGetMouseButton(w, drag_button_) == GLFW_RELEASE) {
+    if (!dragged_ && drag_button_ == GLFW_MOUSE_BUTTON_LEFT && model_.asset && pose_) {
+      // Cursor coordinates are in window units; scale them to framebuffer pixels for the pick.
+      int ww = 1, wh = 1;
+      glfwGetWindowSize(w, &ww, &wh);
+      const float sx = static_cast<float>(width_) / std::max(ww, 1),
+                  sy = static_cast<float>(height_) / std::max(wh, 1);
+      const glm::mat4 vp =
+          camera_.camera().projection(static_cast<float>(view_width_) / std::max(height_, 1)) *
+          camera_.camera().view();
+      state_.selected_joint = pick_joint(model_, *pose_, vp, view_width_, height_, static_cast<float>(x) * sx,
+                                         static_cast<float>(y) * sy, kPickPixels);
+    }
+    drag_button_ = -1;
+    return;
+  }
+  const double dx = x - last_x_, dy = y - last_y_;
+  last_x_ = x;
+  last_y_ = y;
+  if (std::hypot(x - press_x_, y - press_y_) >= kClickPixels) dragged_ = true;
+  if (!dragged_ || (dx == 0.0 && dy == 0.0)) return;
+  int ww = 1, wh = 1;
+  glfwGetWindowSize(w, &ww, &wh);
+  const bool pan = drag_button_ != GLFW_MOUSE_BUTTON_LEFT ||
+                   glfwGetKey(w, GLFW_KEY_LEFT_SHIFT) == GLFW_PRESS ||
+                   glfwGetKey(w, GLFW_KEY_RIGHT_SHIFT) == GLFW_PRESS;
+  if (pan)
+    camera_.pan(static_cast<float>(-dx / std::max(wh, 1)), static_cast<float>(dy / std::max(wh, 1)));
+  else
+    camera_.orbit(static_cast<float>(-dx) * kOrbitRadiansPerPixel,
+                  static_cast<float>(dy) * kOrbitRadiansPerPixel);
+  camera_touched_ = true;
+}
+
+bool App::write_screenshot(const std::string& path) {
+  read_back_buffer(gl_, width_, height_, screenshot_);
+  if (std::string e = image::write_png(path, screenshot_); !e.empty()) {
+    state_.message = e;
+    if (!options_.quiet) std::fprintf(stderr, "glskin view: %s\n", e.c_str());
+    return false;
+  }
+  state_.message = "saved " + path;
+  if (!options_.quiet) std::printf("screenshot: %s (%dx%d)\n", path.c_str(), width_, height_);
+  return true;
+}
+
+void App::update_stats(double now) {
+  state_.stats.frame_ms = 1000.0 * (now - last_time_);
+  last_time_ = now;
+  ++fps_frames_;
+  if (now - fps_time_ >= 0.5) {
+    state_.stats.fps = fps_frames_ / (now - fps_time_);
+    fps_frames_ = 0;
+    fps_time_ = now;
+  }
+  state_.stats.width = width_;
+  state_.stats.height = height_;
+}
+
+void App::draw_frame() {
+  gpu::RenderOptions render_options;
+  render_options.width = view_width_;
+  render_options.height = height_;
+  render_options.background = options_.background;
+  const float aspect = static_cast<float>(view_width_) / height_;
+  gpu::Framebuffer& fb = renderer_->framebuffer();
+
+  if (model_.asset) {
+    using Clock = std::chrono::steady_clock;
+    const auto t0 = Clock::now();
+    pose_ = &model_.evaluator->evaluate(playback_.evaluated_animation(), playback_.time());
+    state_.stats.evaluate_us = std::chrono::duration<double, std::micro>(Clock::now() - t0).count();
+
+    // Wireframe is a raster state around the mesh draw; Renderer clears with glClear, which
+    // polygon mode does not touch.
+    if (state_.wireframe) gl_.PolygonMode(GL_FRONT_AND_BACK, GL_LINE);
+    std::string error =
+        renderer_->draw(*model_.asset, model_.scene, *pose_, camera_.camera(), render_options);
+    if (state_.wireframe) gl_.PolygonMode(GL_FRONT_AND_BACK, GL_FILL);
+    if (!error.empty()) state_.error = error;
+
+    const glm::mat4 vp = camera_.camera().projection(aspect) * camera_.camera().view();
+    if (state_.show_normals) {
+      normal_lines_->clear();
+      normals_.add(*model_.asset, model_.scene, *pose_, state_.normal_length * model_radius_, kMaxNormalLines,
+                   *normal_lines_);
+      normal_lines_->draw(vp, false, 1.0f);
+    }
+    if ((state_.show_skeleton || state_.selected_joint >= 0) && !options_.no_ui) {
+      skeleton_lines_->clear();
+      add_skeleton(model_, *pose_, state_.selected_joint, 0.08f * model_radius_, state_.show_axes,
+                   *skeleton_lines_);
+      skeleton_lines_->draw(vp, true, 7.0f);
+    }
+  } else {
+    // Nothing loaded: a cleared frame of the background colour.
+    fb.resize(view_width_, height_);
+    fb.bind();
+    const uint32_t c = options_.background;
+    gl_.ClearColor(((c >> 16) & 255) / 255.0f, ((c >> 8) & 255) / 255.0f, (c & 255) / 255.0f, 1.0f);
+    gl_.Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  }
+  // The view goes to the left of the panel; the panel's strip is cleared for ImGui to draw on.
+  gl_.BindFramebuffer(GL_FRAMEBUFFER, 0);
+  gl_.Viewport(0, 0, width_, height_);
+  if (view_width_ < width_) {
+    gl_.ClearColor(0.0f, 0.0f, 0.0f, 1.0f);
+    gl_.Clear(GL_COLOR_BUFFER_BIT);
+  }
+  fb.blit_to(0, view_width_, height_);
+  // blit_to leaves the multisampled framebuffer bound; ImGui draws into whatever is bound.
+  gl_.BindFramebuffer(GL_FRAMEBUFFER, 0);
+  gl_.Viewport(0, 0, width_, height_);
+}
+
+int App::run() {
+  if (int rc = open(); rc != 0) return rc;
+  if (!options_.model.empty() && !load(options_.model, options_.animation) && !model_.asset &&
+      state_.error.find("--animation") != std::string::npos) {
+    // A bad --animation is bad usage, not a bad file.
+    return 2;
+  }
+  if (!options_.joint.empty() && model_.asset) {
+    for (size_t i = 0; i < model_.joint_nodes.size(); ++i)
+      if (model_.asset->nodes[model_.joint_nodes[i]].name == options_.joint ||
+          std::to_string(model_.joint_nodes[i]) == options_.joint)
+        state_.selected_joint = static_cast<int>(i);
+    if (state_.selected_joint < 0)
+      state_.error = "--joint " + options_.joint + ": no joint of that name or node index";
+  }
+  if (options_.time) {
+    playback_.playing = false;
+    playback_.set_time(*options_.time);
+  }
+  last_time_ = fps_time_ = glfwGetTime();
+  for (int frame = 0; !quit_ && !window_->should_close(); ++frame) {
+    glfwPollEvents();
+    if (frame == 1 && !options_.then_open.empty()) dropped_.push_back(options_.then_open);
+    if (frame == 1 && options_.then_width > 0)
+      glfwSetWindowSize(window_->handle(), options_.then_width, options_.then_height);
+    for (const std::string& path : dropped_) load(path, "");
+    dropped_.clear();
+
+    int w = 0, h = 0;
+    window_->framebuffer_size(w, h);
+    if (w <= 0 || h <= 0) {  // minimised: nothing to draw into
+      glfwWaitEventsTimeout(0.1);
+      continue;
+    }
+    const int view_width =
+        state_.show_panel && !options_.no_ui ? std::max(1, w - static_cast<int>(kPanelWidth)) : w;
+    if (w != width_ || h != height_ || view_width != view_width_) {
+      width_ = w;
+      height_ = h;
+      view_width_ = view_width;
+      if (model_.asset && !camera_touched_) frame_all();
+    }
+
+    const double now = glfwGetTime();
+    playback_.advance(static_cast<float>(now - last_time_));
+    update_stats(now);
+
+    handle_keys();
+    handle_mouse();
+    draw_frame();
+
+    if (!options_.no_ui) {
+      ImGui_ImplOpenGL3_NewFrame();
+      ImGui_ImplGlfw_NewFrame();
+      ImGui::NewFrame();
+      if (state_.show_panel)
+        draw_panel(state_, model_, playback_, pose_ ? *pose_ : empty_pose_, actions_);
+      else if (!state_.error.empty())
+        ImGui::SetTooltip("%s", state_.error.c_str());
+      if (state_.show_help) draw_help(state_);
+      ImGui::Render();
+      ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+    }
+
+    if (actions_.screenshot) {
+      const std::string path = next_free_path(".", "glskin_view");
+      if (path.empty())
+        state_.message = "no free screenshot name (glskin_view_0001..9999.png all exist)";
+      else
+        write_screenshot(path);
+    }
+    const bool last = options_.exit_after_frames > 0 && frame + 1 >= options_.exit_after_frames;
+    if (last && !options_.screenshot.empty() && !write_screenshot(options_.screenshot)) return 2;
+
+    if (actions_.set_vsync) window_->set_vsync(state_.vsync);
+    if (actions_.frame_all && model_.asset) frame_all();
+    if (actions_.open_path) load(state_.path_field, "");
+    if (actions_.select_animation != -2 && model_.asset) {
+      select_animation(actions_.select_animation);
+      playback_.playing = true;
+    }
+    actions_ = Actions{};
+
+    window_->swap_buffers();
+    if (last) break;
+  }
+  return 0;
+}
+
+}  // namespace
+
+int run_viewer(const ViewerOptions& options) {
+  App app(options);
+  return app.run();
+}
+
+}  // namespace glskin::viewer

@@ -1,0 +1,32 @@
+// `glskin view`: the interactive window. cmd_view.cpp parses the command line into ViewerOptions.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+
+namespace glskin::viewer {
+
+struct ViewerOptions {
+  std::string model;      // "" = start empty (drop a file or type a path)
+  std::string animation;  // "" = the first one, "none", an index or a name
+  std::string joint;      // a joint to pick at the start: its node name or node index
+  int width = 1280, height = 800;
+  uint32_t background = 0x30343c;
+  // Scripting, for tests and batch pictures:
+  std::optional<float> time;            // paused at this time (seconds), as `glskin render --time`
+  int exit_after_frames = 0;            // > 0: render this many frames, then exit 0
+  std::string screenshot;               // write the last frame's back buffer here (before the swap)
+  std::string then_open;                // after the first frame, open this file as if it had been dropped
+  int then_width = 0, then_height = 0;  // > 0: after the first frame, resize the window to this
+  bool no_ui = false;                   // no panel, no help: the picture `render` makes
+  bool quiet = false;
+};
+
+// Runs the viewer until the window closes (or the scripted frames are done). Returns the exit code:
+// 0, or 2 after a one-line message on stderr (no display, no GL 3.3, a bad initial --animation, a
+// screenshot that cannot be written). A model that fails to load is not an exit: the error is shown
+// in the window (and on stderr) and the viewer goes on.
+int run_viewer(const ViewerOptions& options);
+
+}  // namespace glskin::viewer

@@ -1,0 +1,46 @@
+# glskin view: unit tests of the viewer's logic (no window), and end-to-end tests in a real GLFW
+# window under Xvfb: a --no-ui screenshot must equal `glskin render` of the same model, time, size and
+# camera (strict on llvmpipe), bad models keep the viewer alive, odd sizes and resizes work, and no
+# display gives exit 2 with a one-line message.
+add_executable(test_viewer_logic test_viewer_logic.cpp)
+target_link_libraries(test_viewer_logic PRIVATE glskin_viewer GTest::gtest_main)
+target_compile_definitions(test_viewer_logic PRIVATE GLSKIN_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+gtest_discover_tests(test_viewer_logic DISCOVERY_TIMEOUT 60)
+
+find_program(XVFB_RUN xvfb-run)
+if(NOT XVFB_RUN)
+  message(STATUS "xvfb-run not found: the viewer's window tests are not registered")
+  return()
+endif()
+
+set(GLSKIN_BIN $<TARGET_FILE:glskin>)
+set(VIEWER_TEST ${CMAKE_CURRENT_SOURCE_DIR}/viewer_test.sh)
+set(VIEWER_OUT ${CMAKE_BINARY_DIR}/viewer-out)
+set(TENTACLE ${CMAKE_SOURCE_DIR}/assets/tentacle.gltf)
+# -a picks a free display number, so these tests can run in parallel with each other.
+set(XVFB ${XVFB_RUN} -a -s "-screen 0 1280x1024x24")
+set(BAD_MODEL ${CMAKE_CURRENT_BINARY_DIR}/bad_node.gltf)
+file(WRITE ${BAD_MODEL} "{\"asset\":{\"version\":\"2.0\"},\"scenes\":[{\"nodes\":[0]}],\"nodes\":[{\"mesh\":5}]}")
+
+function(viewer_test name)
+  add_test(NAME viewer_${name} COMMAND ${XVFB} ${VIEWER_TEST} ${ARGN})
+  set_tests_properties(viewer_${name} PROPERTIES TIMEOUT 120 LABELS viewer)
+endfunction()
+
+viewer_test(matches_render_wave_0.7 match ${GLSKIN_BIN} ${VIEWER_OUT} ${TENTACLE} 256x256 0.7 --animation wave)
+viewer_test(matches_render_curl_1.0 match ${GLSKIN_BIN} ${VIEWER_OUT} ${TENTACLE} 320x240 1.0 --animation curl)
+viewer_test(matches_render_rest match ${GLSKIN_BIN} ${VIEWER_OUT} ${TENTACLE} 200x300 0 --animation none)
+viewer_test(matches_render_odd_size match ${GLSKIN_BIN} ${VIEWER_OUT} ${TENTACLE} 333x207 0.35)
+viewer_test(matches_render_background match ${GLSKIN_BIN} ${VIEWER_OUT} ${TENTACLE} 128x128 0.2 --background ff8000)
+viewer_test(resize_to_odd_size resize ${GLSKIN_BIN} ${VIEWER_OUT} ${TENTACLE} 256x256 317x199 0.7)
+viewer_test(bad_model_keeps_running bad_model ${GLSKIN_BIN} ${VIEWER_OUT} ${TENTACLE} ${BAD_MODEL})
+viewer_test(panel_screenshot panel ${GLSKIN_BIN} ${VIEWER_OUT} ${TENTACLE} 900x640 0.7 ${VIEWER_OUT}/panel.png)
+# Without xvfb-run: the case itself removes DISPLAY.
+add_test(NAME viewer_no_display_exits_2 COMMAND ${VIEWER_TEST} no_display ${GLSKIN_BIN} ${VIEWER_OUT} ${TENTACLE})
+set_tests_properties(viewer_no_display_exits_2 PROPERTIES LABELS viewer)
+
+if(GLSKIN_HAVE_SAMPLES)
+  viewer_test(matches_render_cesiumman match ${GLSKIN_BIN} ${VIEWER_OUT}
+              ${GLSKIN_SAMPLES_DIR}/CesiumMan/CesiumMan.gltf 300x400 0.5)
+  set_tests_properties(viewer_matches_render_cesiumman PROPERTIES LABELS "viewer;samples")
+endif()

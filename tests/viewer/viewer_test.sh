@@ -1,0 +1,86 @@
+#!/usr/bin/env bash
+# End-to-end tests of `glskin view` in a real GLFW window. The caller starts the X server (the ctest
+# command runs this script under xvfb-run), except for the no_display case, which must have none.
+#
+# Usage: viewer_test.sh CASE GLSKIN OUT_DIR [ARGS...]
+#   match MODEL SIZE TIME [RENDER/VIEW ARGS...]  view --no-ui screenshot == render, same everything
+#   resize MODEL SIZE NEW_SIZE TIME               resized after the first frame: == render at NEW_SIZE
+#   bad_model GOOD BAD                            a bad file (first or dropped later) keeps the viewer alive
+#   no_display MODEL                              exit 2, one line that suggests 'glskin render'
+#   panel MODEL SIZE TIME PNG                     a screenshot with the panel (looked at by a person)
+set -u
+case_name="$1" glskin="$2" out="$3"
+shift 3
+mkdir -p "$out"
+# Strict by default: on llvmpipe the window (GLX) and headless (EGL/OSMesa) images are byte-identical.
+# On another driver set GLSKIN_VIEWER_COMPARE, e.g. "--threshold 8 --max-diff 255 --max-fraction 0.002".
+compare_args=${GLSKIN_VIEWER_COMPARE:---max-diff 0}
+fail() { echo "FAIL: $*"; exit 1; }
+
+compare_pair() {  # RENDER.png VIEW.png DIFF.png
+  # shellcheck disable=SC2086
+  "$glskin" compare "$1" "$2" --diff "$3" --overwrite $compare_args || fail "view and render differ ($3)"
+}
+
+case "$case_name" in
+  match)
+    model="$1" size="$2" time="$3"
+    shift 3
+    name="match_$(basename "$model" .gltf)_${size}_${time}"
+    "$glskin" render "$model" --size "$size" --time "$time" --output "$out/${name}_render.png" --overwrite --quiet "$@" ||
+      fail "render failed"
+    rm -f "$out/${name}_view.png"
+    "$glskin" view "$model" --size "$size" --time "$time" --no-ui --exit-after-frames 3 \
+      --screenshot "$out/${name}_view.png" --quiet "$@" || fail "view exited $?"
+    compare_pair "$out/${name}_render.png" "$out/${name}_view.png" "$out/${name}_diff.png"
+    ;;
+  resize)
+    model="$1" size="$2" new_size="$3" time="$4"
+    name="resize_${size}_to_${new_size}"
+    "$glskin" render "$model" --size "$new_size" --time "$time" --output "$out/${name}_render.png" --overwrite --quiet ||
+      fail "render failed"
+    rm -f "$out/${name}_view.png"
+    "$glskin" view "$model" --size "$size" --then-size "$new_size" --time "$time" --no-ui --exit-after-frames 8 \
+      --screenshot "$out/${name}_view.png" --quiet || fail "view exited $?"
+    compare_pair "$out/${name}_render.png" "$out/${name}_view.png" "$out/${name}_diff.png"
+    ;;
+  bad_model)
+    good="$1" bad="$2"
+    # A bad file on the command line: the window still opens and runs, the error is reported, exit 0.
+    err=$("$glskin" view "$bad" --exit-after-frames 3 --screenshot "$out/bad_first.png" 2>&1 >/dev/null)
+    code=$?
+    [ "$code" -eq 0 ] || fail "bad model first: exit $code: $err"
+    grep -qF "$(basename "$bad")" <<<"$err" || fail "bad model first: error not reported: $err"
+    [ -s "$out/bad_first.png" ] || fail "bad model first: no screenshot"
+    # A good model, then the bad one dropped on it: the good one stays on show, unchanged.
+    "$glskin" render "$good" --size 256x256 --time 0.5 --output "$out/bad_later_render.png" --overwrite --quiet ||
+      fail "render failed"
+    err=$("$glskin" view "$good" --then-open "$bad" --size 256x256 --time 0.5 --no-ui --exit-after-frames 4 \
+      --screenshot "$out/bad_later_view.png" 2>&1 >/dev/null)
+    code=$?
+    [ "$code" -eq 0 ] || fail "bad model later: exit $code: $err"
+    grep -qF "$(basename "$bad")" <<<"$err" || fail "bad model later: error not reported: $err"
+    compare_pair "$out/bad_later_render.png" "$out/bad_later_view.png" "$out/bad_later_diff.png"
+    echo "ok: $err"
+    ;;
+  no_display)
+    model="$1"
+    err=$(env -u DISPLAY -u WAYLAND_DISPLAY "$glskin" view "$model" --exit-after-frames 1 2>&1 >/dev/null)
+    code=$?
+    [ "$code" -eq 2 ] || fail "no display: exit $code, expected 2: $err"
+    [ "$(grep -c '' <<<"$err")" -eq 1 ] || fail "no display: expected one line: $err"
+    grep -qF "glskin render" <<<"$err" || fail "no display: message does not suggest glskin render: $err"
+    echo "ok: $err"
+    ;;
+  panel)
+    model="$1" size="$2" time="$3" png="$4"
+    rm -f "$png"
+    "$glskin" view "$model" --size "$size" --time "$time" --exit-after-frames 5 --screenshot "$png" --quiet ||
+      fail "view exited $?"
+    [ -s "$png" ] || fail "no screenshot"
+    ;;
+  *)
+    fail "unknown case $case_name"
+    ;;
+esac
+echo "ok: $case_name"
