@@ -122,6 +122,11 @@ void Evaluator::select(int animation) {
 }
 
 const Pose& Evaluator::evaluate(int animation, float time) {
+  sample_local(animation, time);
+  return finish();
+}
+
+void Evaluator::sample_local(int animation, float time) {
   if (animation < 0 || animation >= static_cast<int>(asset_.animations.size())) animation = -1;
   if (animation != current_) select(animation);
 
@@ -148,7 +153,15 @@ const Pose& Evaluator::evaluate(int animation, float time) {
       }
     }
   }
+}
 
+const Pose& Evaluator::finish_from(const std::vector<scene::Transform>& local) {
+  const size_t count = std::min(local.size(), pose_.local.size());
+  std::copy(local.begin(), local.begin() + static_cast<std::ptrdiff_t>(count), pose_.local.begin());
+  return finish();
+}
+
+const Pose& Evaluator::finish() {
   for (int n : order_) {
     const glm::mat4 local = use_matrix_[n] ? asset_.nodes[n].matrix : compose_trs(pose_.local[n]);
     const int p = parent_[n];

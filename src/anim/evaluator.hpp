@@ -23,8 +23,21 @@ class Evaluator {
   // Samples animation `animation` (-1, or any index out of range = the rest pose: every node's own
   // TRS / matrix) at `time` seconds, clamped to the keys; looping is the caller's job. A node with a
   // matrix and no animated TRS channel uses its matrix. Palettes: world(joint) × inverseBind(joint).
+  // Equal to sample_local(animation, time) followed by finish().
   const Pose& evaluate(int animation, float time);
   const Pose& pose() const { return pose_; }
+
+  // The two halves of evaluate(), for callers that edit the local pose in between (IK, blending).
+  // sample_local fills pose().local and pose().morph_weights only (world and palettes are stale
+  // until finish()). A node with a matrix and no TRS channel in the last sampled animation keeps
+  // using its matrix in finish(), whatever its local TRS says. None of these allocate.
+  void sample_local(int animation, float time);
+  Pose& mutable_pose() { return pose_; }
+  // World matrices and palettes from pose().local.
+  const Pose& finish();
+  // The same from another local pose: copies min(local.size(), node count) entries into
+  // pose().local first (the rest keep their values), then finish().
+  const Pose& finish_from(const std::vector<scene::Transform>& local);
 
  private:
   struct Channel {

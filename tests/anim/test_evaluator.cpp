@@ -254,3 +254,57 @@ TEST(Empty, AnAssetWithNothingEvaluates) {
 }
 
 }  // namespace
+
+namespace {
+
+// sample_local + finish is evaluate; an edit between them shows in world and palette; finish_from
+// takes another local pose. By hand for the rig at t = 1: hip at (1,0,2), knee rotated 45°.
+TEST(Split, SampleLocalThenFinishEqualsEvaluate) {
+  const scene::Asset asset = two_joint_rig();
+  anim::Evaluator a(asset), b(asset);
+  for (float t : {0.0f, 0.5f, 1.0f, 1.7f, 0.2f}) {
+    const anim::Pose& want = a.evaluate(0, t);
+    b.sample_local(0, t);
+    const anim::Pose& got = b.finish();
+    for (size_t n = 0; n < want.world.size(); ++n) expect_mat(got.world[n], want.world[n]);
+    for (size_t j = 0; j < want.palettes[0].size(); ++j) expect_mat(got.palettes[0][j], want.palettes[0][j]);
+  }
+}
+
+TEST(Split, SampleLocalLeavesWorldAloneAndAnEditShowsAfterFinish) {
+  const scene::Asset asset = two_joint_rig();
+  anim::Evaluator ev(asset);
+  ev.evaluate(-1, 0.0f);
+  const glm::mat4 rest_world0 = ev.pose().world[0];
+  ev.sample_local(0, 1.0f);
+  EXPECT_NEAR(ev.pose().local[0].translation.z, 2.0f, kEps);
+  expect_mat(ev.pose().world[0], rest_world0);  // not yet finished
+
+  // Move the hip to (5,0,0) by hand: W0 = T(5,0,0) Rz90, knee at W0 T(0,2,0) = T(3,0,0) Rz90 Rz45.
+  ev.mutable_pose().local[0].translation = {5, 0, 0};
+  const anim::Pose& p = ev.finish();
+  EXPECT_NEAR(p.world[0][3].x, 5.0f, kEps);
+  EXPECT_NEAR(p.world[1][3].x, 3.0f, kEps);
+  EXPECT_NEAR(p.world[1][3].y, 0.0f, kEps);
+  // Knee world x axis: Rz(135°) → (-√2/2, √2/2, 0).
+  EXPECT_NEAR(p.world[1][0].x, -kHalfSqrt2, kEps);
+  EXPECT_NEAR(p.world[1][0].y, kHalfSqrt2, kEps);
+  // Palette 0 = W0 × inverse(bind W0) = T(4,0,0).
+  expect_mat(p.palettes[0][0], columns({1, 0, 0}, {0, 1, 0}, {0, 0, 1}, {4, 0, 0}));
+}
+
+TEST(Split, FinishFromCopiesAnotherLocalPose) {
+  const scene::Asset asset = two_joint_rig();
+  anim::Evaluator ev(asset);
+  std::vector<scene::Transform> local(3);
+  local[0].translation = {0, 0, 7};  // hip: no rotation now
+  local[1].translation = {0, 2, 0};
+  const anim::Pose& p = ev.finish_from(local);
+  EXPECT_NEAR(p.local[0].translation.z, 7.0f, kEps);
+  expect_mat(p.world[1], columns({1, 0, 0}, {0, 1, 0}, {0, 0, 1}, {0, 2, 7}));
+  // A shorter pose copies what it has and keeps the rest.
+  const anim::Pose& q = ev.finish_from(std::vector<scene::Transform>(1));
+  expect_mat(q.world[1], columns({1, 0, 0}, {0, 1, 0}, {0, 0, 1}, {0, 2, 0}));
+}
+
+}  // namespace

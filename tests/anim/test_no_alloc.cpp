@@ -127,11 +127,18 @@ TEST(NoAlloc, EvaluateAllocatesNothingAfterTheConstructor) {
   const scene::Asset asset = busy_asset();
   anim::Evaluator ev(asset);
   float checksum = 0.0f;
+  const std::vector<scene::Transform> other(asset.nodes.size());
 
   const size_t before = g_allocations;
   for (int animation : {-1, 0, 1, 2, 1, -1, 5}) {
     for (float t = -0.5f; t < 2.5f; t += 0.01f) checksum += ev.evaluate(animation, t).palettes[0][4][3].x;
     for (float t : {1.9f, 0.1f, 1.0f, 0.0f}) checksum += ev.evaluate(animation, t).world[5][3].y;  // seeks
+  }
+  for (float t : {0.1f, 1.2f, 0.4f}) {
+    ev.sample_local(1, t);
+    ev.mutable_pose().local[1].translation.x += 1.0f;
+    checksum += ev.finish().world[5][3].x;
+    checksum += ev.finish_from(other).palettes[0][4][3].y;
   }
   const size_t during = g_allocations - before;
 
