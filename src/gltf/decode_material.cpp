@@ -8,7 +8,7 @@
 namespace glskin::gltf::detail {
 namespace {
 
-constexpr int kNearest = 9728, kLinear = 9729, kNearestMipmapNearest = 9984, kLinearMipmapNearest = 9985;
+constexpr int kNearest = 9728, kLinear = 9729, kLinearMipmapNearest = 9985, kLinearMipmapLinear = 9987;
 constexpr int kClampToEdge = 33071, kMirroredRepeat = 33648;
 // An image header claiming more than this many pixels is not decoded (it would allocate 4 bytes each).
 constexpr long long kMaxImagePixels = 1ll << 26;
@@ -46,10 +46,10 @@ void decode_materials(const Document& doc, scene::Asset& asset) {
       const tinygltf::Sampler& s = doc.model.samplers[src.sampler];
       if (s.magFilter >= 0) t.mag_linear = s.magFilter == kLinear;
       if (s.minFilter >= 0) {
-        t.min_linear = s.minFilter == kLinear || s.minFilter == kLinearMipmapNearest || s.minFilter == 9987;
+        t.min_linear = s.minFilter == kLinear || s.minFilter == kLinearMipmapNearest ||
+                       s.minFilter == kLinearMipmapLinear;
         t.mipmaps = s.minFilter != kNearest && s.minFilter != kLinear;
       }
-      (void)kNearestMipmapNearest;
       t.wrap_s = wrap(s.wrapS);
       t.wrap_t = wrap(s.wrapT);
     }

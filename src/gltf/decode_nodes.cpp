@@ -148,7 +148,7 @@ void decode_nodes(const Document& doc, scene::Asset& asset) {
   const std::string hierarchy = scene::compute_hierarchy(asset);
   if (!hierarchy.empty()) {
     const size_t colon = hierarchy.find(": ");
-    if (!hierarchy.empty() && hierarchy[0] == '/' && colon != std::string::npos)
+    if (hierarchy[0] == '/' && colon != std::string::npos)
       fail(hierarchy.substr(0, colon), hierarchy.substr(colon + 2));
     fail("", hierarchy);
   }

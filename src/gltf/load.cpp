@@ -105,6 +105,9 @@ std::vector<std::vector<uint8_t>> load_buffers(const json& root, const std::stri
 void parse_model(json stripped, tinygltf::Model& model) {
   stripped.erase("buffers");
   stripped.erase("images");
+  // Root extensions (lights, variants, ...) are nothing glskin reads; tinygltf's parsers for them are
+  // not covered by validate_document(), so they are not handed over either.
+  stripped.erase("extensions");
   const std::string text = stripped.dump(-1, ' ', false, json::error_handler_t::replace);
   tinygltf::TinyGLTF parser;
   std::string err, warn;

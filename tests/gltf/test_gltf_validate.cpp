@@ -297,6 +297,13 @@ TEST(GltfValidate, UnsupportedRequiredExtension) {
   EXPECT_EQ(load_json(doc).error, "");
 }
 
+TEST(GltfValidate, RootExtensionsAreIgnored) {
+  json doc = skinned_triangle();
+  doc["extensionsUsed"] = {"KHR_lights_punctual"};
+  doc["extensions"] = {{"KHR_lights_punctual", {{"lights", {{{"type", 5}}, "x"}}}}};
+  EXPECT_EQ(load_json(doc).error, "");
+}
+
 // --- byte ranges and sizes ------------------------------------------------------------------------
 
 TEST(GltfValidate, BufferViewPastTheBuffer) {
