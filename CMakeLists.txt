@@ -51,6 +51,17 @@ add_subdirectory(src/viewer)
 add_subdirectory(src/app)
 add_subdirectory(tools)
 
+# Benchmarks (Google Benchmark): programs that print figures; scripts/bench runs them.
+option(GLSKIN_BUILD_BENCH "Build the benchmark programs" ON)
+if(GLSKIN_BUILD_BENCH AND EXISTS ${CMAKE_SOURCE_DIR}/bench/CMakeLists.txt)
+  add_subdirectory(bench)
+endif()
+
+# The libFuzzer harness needs clang; scripts/fuzz builds it in its own build folder.
+if(EXISTS ${CMAKE_SOURCE_DIR}/fuzz/CMakeLists.txt)
+  add_subdirectory(fuzz)
+endif()
+
 # The public glTF samples beside the checkout (absent in a user's clone): tests that read them are
 # registered only when the folder exists, under the ctest label "samples".
 set(GLSKIN_SAMPLES_DIR "${CMAKE_SOURCE_DIR}/../shared/gltf-samples" CACHE PATH "glTF sample models")
