@@ -6,6 +6,8 @@
 #include "gltf/load.hpp"
 #include "scene/hierarchy.hpp"
 
+#include <algorithm>
+
 namespace {
 
 using namespace ik_test;
@@ -87,6 +89,33 @@ TEST_F(RiggedFigure, TwoBoneArmWithAPoleMatchesDls) {
   const glm::vec3 axis = glm::normalize(t.position - p[0]);
   auto perp = [&](const glm::vec3& v) { return v - glm::dot(v, axis) * axis; };
   EXPECT_GT(glm::dot(perp(p[1] - p[0]), perp(t.pole - p[0])), 0.0f);
+}
+
+// The application's path: evaluate, solve on the Pose itself, then forward kinematics from the
+// Pose's own parent world reaches the target.
+TEST_F(RiggedFigure, SolvePoseOnTheEvaluatorsPose) {
+  Chain chain;
+  ASSERT_EQ(find_chain(asset, "leg_joint_L_1", "leg_joint_L_5", chain), "");
+  anim::Evaluator evaluator(asset);
+  anim::Pose pose = evaluator.evaluate(0, 0.4f);
+  TestChain c = posed(chain, 0.4f);
+  const glm::vec3 target = reachable_target(c, 31);
+  Workspace ws;
+  const Result r = solve_pose(chain, pose, Target{target}, Solver::Fabrik, options_for(Solver::Fabrik), ws);
+  EXPECT_TRUE(r.reached);
+  c.local = pose.local;
+  EXPECT_LE(glm::length(tip(c) - target), 1e-4f * chain_length(c));
+  // Only the chain's rotations changed.
+  const anim::Pose& before = evaluator.pose();
+  for (size_t i = 0; i < pose.local.size(); ++i) {
+    const bool on_chain =
+        std::find(chain.nodes.begin(), chain.nodes.end(), static_cast<int>(i)) != chain.nodes.end();
+    EXPECT_EQ(pose.local[i].translation, before.local[i].translation);
+    EXPECT_EQ(pose.local[i].scale, before.local[i].scale);
+    if (!on_chain) {
+      EXPECT_EQ(pose.local[i].rotation, before.local[i].rotation);
+    }
+  }
 }
 
 }  // namespace

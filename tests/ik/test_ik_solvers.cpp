@@ -190,7 +190,7 @@ TEST(Solvers, OrientationTargetsAreReachedByTheJacobianSolvers) {
         EXPECT_LE(glm::length(glm::vec3(w[3]) - t.position), 1e-4f * length);
         // The tip's world axes are the target orientation's (scale divided out).
         const glm::mat3 want = glm::mat3_cast(t.orientation);
-        for (int k = 0; k < 3; ++k) EXPECT_LE(glm::length(glm::normalize(glm::vec3(w[k])) - want[k]), 2e-3f);
+        for (int k = 0; k < 3; ++k) EXPECT_LE(glm::length(glm::normalize(glm::vec3(w[k])) - want[k]), 3e-4f);
       }
     }
   }
@@ -205,10 +205,10 @@ TEST(Solvers, OtherSolversSetTheTipOrientationDirectly) {
     t.has_orientation = true;
     const Result r = solve_chain(c.chain, c.local, c.parent, t, s, options_for(s));
     EXPECT_TRUE(r.reached) << solver_name(s);
-    EXPECT_LT(r.angle_error, 1e-3f) << solver_name(s);
+    EXPECT_LT(r.angle_error, 1e-4f) << solver_name(s);
     const glm::mat4 w = fk(c).back();
     const glm::mat3 want = glm::mat3_cast(t.orientation);
-    for (int k = 0; k < 3; ++k) EXPECT_LE(glm::length(glm::normalize(glm::vec3(w[k])) - want[k]), 2e-3f);
+    for (int k = 0; k < 3; ++k) EXPECT_LE(glm::length(glm::normalize(glm::vec3(w[k])) - want[k]), 3e-4f);
   }
 }
 

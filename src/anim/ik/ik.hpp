@@ -14,6 +14,7 @@
 
 #include "anim/ik/chain.hpp"
 #include "anim/ik/limits.hpp"
+#include "anim/pose.hpp"
 #include "scene/asset.hpp"
 
 #include <glm/glm.hpp>
@@ -108,6 +109,12 @@ Result solve_chain(const Chain& chain, std::vector<scene::Transform>& local,
 Result solve_chain(const Chain& chain, std::vector<scene::Transform>& local,
                    const glm::mat4& root_parent_world, const Target& target, Solver solver,
                    const Options& options = {});
+
+// The same on an evaluated pose: solves pose.local with the root's parent world from pose.world (identity
+// for a scene root). Afterwards pose.world and the palettes are stale for the chain's subtree until
+// they are rebuilt from pose.local (the evaluator's recompute step).
+Result solve_pose(const Chain& chain, Pose& pose, const Target& target, Solver solver, const Options& options,
+                  Workspace& workspace);
 
 // IK on top of animation: each chain joint's rotation becomes slerp(animated, solved, weight),
 // weight clamped to [0, 1] (NaN = 0). `animated` holds the chain joints' rotations before the solve,

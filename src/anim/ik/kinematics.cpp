@@ -120,8 +120,9 @@ Errors measure(const ChainPose& pose, const Target& target) {
   Errors e;
   e.position = glm::length(target.position - pose.tip());
   if (target.has_orientation) {
-    e.angle =
-        math::quat_angle_between(pose.world_rotation(pose.size() - 1), glm::normalize(target.orientation));
+    // 2 atan2(|v|, |w|) of the difference rotation: unlike acos of a dot product, exact for small angles.
+    e.angle = glm::length(rotation_vector(glm::normalize(target.orientation) *
+                                          glm::conjugate(pose.world_rotation(pose.size() - 1))));
   }
   return e;
 }

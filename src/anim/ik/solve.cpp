@@ -220,13 +220,21 @@ Result solve_chain(const Chain& chain, std::vector<scene::Transform>& local,
   const Errors e = detail::measure(pose, target);
   r.error = e.position;
   r.angle_error = target.has_orientation ? e.angle : 0.0f;
-  r.reached = e.position <= tol && (!target.has_orientation || e.angle <= std::max(o.angle_tolerance, 1e-3f));
+  r.reached = e.position <= tol && (!target.has_orientation || e.angle <= o.angle_tolerance);
   if (r.reached) {
     r.status = Status::Reached;
   } else if (solver == Solver::TwoBone) {
     r.status = Status::Stalled;
   }
   return r;
+}
+
+Result solve_pose(const Chain& chain, Pose& pose, const Target& target, Solver solver, const Options& options,
+                  Workspace& workspace) {
+  const int parent = chain.root_parent;
+  if (parent >= static_cast<int>(pose.world.size())) return invalid("ik: root parent outside the pose");
+  const glm::mat4 root_parent_world = parent >= 0 ? pose.world[parent] : glm::mat4(1.0f);
+  return solve_chain(chain, pose.local, root_parent_world, target, solver, options, workspace);
 }
 
 Result solve_chain(const Chain& chain, std::vector<scene::Transform>& local,
