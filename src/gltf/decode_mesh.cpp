@@ -9,10 +9,18 @@
 namespace glskin::gltf::detail {
 namespace {
 
-// A sum of weights this far from 1 counts as "not normalized" for the warning. The glTF validator
-// allows about 2e-3 for 4 influences (its ACCESSOR_WEIGHTS_NON_NORMALIZED); 8-bit weights quantize
-// to 1/255 per influence, so a smaller threshold would flag correctly exported UNSIGNED_BYTE files.
+// A sum of float weights this far from 1 counts as "not normalized" for the warning: well above the
+// rounding of 8 float addends. (CesiumMan's 210 bad vertices are off by more than 1e-2, so any
+// threshold from 1e-4 to 1e-2 finds the same 210 the Khronos validator reports.) Normalized integer
+// weights may also be off by half a step per influence (0.5 / 255 or 0.5 / 65535) when rounded
+// correctly; that is added for them.
 constexpr float kWeightSumTolerance = 2e-3f;
+
+float quantization_slack(int component_type) {
+  if (component_type == kUnsignedByte) return 0.5f / 255.0f;
+  if (component_type == kUnsignedShort) return 0.5f / 65535.0f;
+  return 0.0f;
+}
 
 enum class Norm { No, Yes, Either };
 struct Allowed {
@@ -74,7 +82,8 @@ std::vector<glm::vec3> read_vec3(const Document& doc, int accessor) {
 }
 
 // Makes each vertex's influences (4 or 8) sum to 1; warns once per primitive (see kWeightSumTolerance).
-void renormalize(scene::Primitive& prim, const std::string& at, std::vector<std::string>& warnings) {
+void renormalize(scene::Primitive& prim, float tolerance, const std::string& at,
+                 std::vector<std::string>& warnings) {
   const bool eight = !prim.weights1.empty();
   size_t off = 0, zero = 0;
   for (size_t v = 0; v < prim.weights0.size(); ++v) {
@@ -93,7 +102,7 @@ void renormalize(scene::Primitive& prim, const std::string& at, std::vector<std:
       w1 = glm::vec4(0.0f);
       ++zero;
     } else {
-      if (bad || std::abs(sum - 1.0f) > kWeightSumTolerance) ++off;
+      if (bad || std::abs(sum - 1.0f) > tolerance) ++off;
       w0 /= sum;
       w1 /= sum;
     }
@@ -107,8 +116,10 @@ void renormalize(scene::Primitive& prim, const std::string& at, std::vector<std:
                        " vertices had all-zero weights; gave influence slot 0 weight 1");
 }
 
-void decode_skin_attributes(const Document& doc, const tinygltf::Primitive& src, scene::Primitive& prim,
-                            const std::string& at, size_t vertices) {
+// Returns the tolerance renormalize() applies to these weights.
+float decode_skin_attributes(const Document& doc, const tinygltf::Primitive& src, scene::Primitive& prim,
+                             const std::string& at, size_t vertices) {
+  float tolerance = kWeightSumTolerance;
   const std::string attrs = ptr(at, "attributes");
   for (int set = 0; set < 2; ++set) {
     const std::string jname = "JOINTS_" + std::to_string(set), wname = "WEIGHTS_" + std::to_string(set);
@@ -125,6 +136,7 @@ void decode_skin_attributes(const Document& doc, const tinygltf::Primitive& src,
                  ptr(attrs, wname));
     const std::vector<uint32_t> joints = read_uints(doc, j->second);
     const std::vector<float> weights = read_floats(doc, w->second);
+    tolerance += 4 * quantization_slack(accessor_info(doc, w->second).component_type);
     auto& jout = set == 0 ? prim.joints0 : prim.joints1;
     auto& wout = set == 0 ? prim.weights0 : prim.weights1;
     jout.resize(vertices);
@@ -134,6 +146,7 @@ void decode_skin_attributes(const Document& doc, const tinygltf::Primitive& src,
       wout[v] = glm::vec4(weights[4 * v], weights[4 * v + 1], weights[4 * v + 2], weights[4 * v + 3]);
     }
   }
+  return tolerance;
 }
 
 scene::Primitive decode_primitive(const Document& doc, const tinygltf::Primitive& src, const std::string& at,
@@ -164,8 +177,8 @@ scene::Primitive decode_primitive(const Document& doc, const tinygltf::Primitive
     prim.texcoords0.resize(vertices);
     for (size_t i = 0; i < vertices; ++i) prim.texcoords0[i] = {f[2 * i], f[2 * i + 1]};
   }
-  decode_skin_attributes(doc, src, prim, at, vertices);
-  if (!prim.weights0.empty()) renormalize(prim, at, warnings);
+  const float tolerance = decode_skin_attributes(doc, src, prim, at, vertices);
+  if (!prim.weights0.empty()) renormalize(prim, tolerance, at, warnings);
 
   if (src.indices >= 0) {
     const std::string iat = ptr(at, "indices");

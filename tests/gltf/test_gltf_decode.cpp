@@ -364,6 +364,28 @@ TEST(GltfDecode, WeightsAreRenormalizedWithOneWarningPerPrimitive) {
             "/meshes/0/primitives/0: 1 vertices had all-zero weights; gave influence slot 0 weight 1");
 }
 
+// UNSIGNED_BYTE weights rounded correctly may miss 1 by half a step per influence: no warning; a sum
+// of 250 / 255 is a real error: warned.
+TEST(GltfDecode, QuantizedWeightsToleranceFollowsTheStep) {
+  Bin bin;
+  const size_t pos = bin.add(std::vector<float>(6, 0.0f));
+  const size_t jnt = bin.add(std::vector<uint8_t>{0, 1, 2, 3, 0, 1, 2, 3});
+  const size_t wgt = bin.add(std::vector<uint8_t>{85, 85, 85, 2, 100, 100, 50, 0});  // 257 / 255, 250 / 255
+  json doc = empty_document();
+  add_accessor(doc, pos, 24, 5126, 2, "VEC3");
+  add_accessor(doc, jnt, 8, 5121, 2, "VEC4");
+  add_accessor(doc, wgt, 8, 5121, 2, "VEC4", true);
+  doc = with_buffer(doc, bin);
+  doc["meshes"] = one_primitive({{"POSITION", 0}, {"JOINTS_0", 1}, {"WEIGHTS_0", 2}});
+  const Loaded l = load_json(doc);
+  ASSERT_EQ(l.error, "");
+  ASSERT_EQ(l.asset.warnings.size(), 1u);
+  EXPECT_EQ(l.asset.warnings[0],
+            "/meshes/0/primitives/0: 1 vertices had weights not summing to 1; renormalized");
+  EXPECT_NEAR(l.asset.meshes[0].primitives[0].weights0[0].x, 85.0f / 257.0f, 1e-6f);
+  EXPECT_NEAR(l.asset.meshes[0].primitives[0].weights0[1].z, 50.0f / 250.0f, 1e-6f);
+}
+
 TEST(GltfDecode, EightInfluencesRenormalizeTogether) {
   Bin bin;
   const size_t pos = bin.add(std::vector<float>(3, 0.0f));
