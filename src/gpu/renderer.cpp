@@ -39,6 +39,7 @@ std::string Renderer::build() {
   loc_.skinned = gl_.GetUniformLocation(program_, "u_skinned");
   loc_.eight_influences = gl_.GetUniformLocation(program_, "u_eight_influences");
   loc_.palette = gl_.GetUniformLocation(program_, "u_palette");
+  loc_.skinning = gl_.GetUniformLocation(program_, "u_skinning");
   loc_.base_color_factor = gl_.GetUniformLocation(program_, "u_base_color_factor");
   loc_.base_color_texture = gl_.GetUniformLocation(program_, "u_base_color_texture");
   loc_.light_direction = gl_.GetUniformLocation(program_, "u_light_direction");
@@ -103,6 +104,7 @@ std::string Renderer::draw(const scene::Asset& asset, int scene, const anim::Pos
   gl_.Uniform3fv(loc_.light_direction, 1, glm::value_ptr(light));
   gl_.Uniform3fv(loc_.light_color, 1, glm::value_ptr(options.light_color));
   gl_.Uniform3fv(loc_.ambient_color, 1, glm::value_ptr(options.ambient_color));
+  gl_.Uniform1i(loc_.skinning, options.skinning == Skinning::Dqs ? 1 : 0);
 
   const std::vector<int>& nodes = gpu_asset_.scene_nodes(scene);
   for (int node : nodes) draw_node(asset, node, pose, options, false);

@@ -6,6 +6,7 @@
 #include "gpu/framebuffer.hpp"
 #include "gpu/gl_api.hpp"
 #include "gpu/gpu_asset.hpp"
+#include "gpu/skinning.hpp"
 #include "scene/asset.hpp"
 
 #include <glm/glm.hpp>
@@ -24,6 +25,7 @@ struct RenderOptions {
   glm::vec3 light_color{0.8f};    // linear
   glm::vec3 ambient_color{0.2f};  // linear
   bool cull_back_faces = true;    // doubleSided materials are never culled
+  Skinning skinning = Skinning::Lbs;
 };
 
 // Per-fragment colour (mesh.frag): srgb(base * (ambient + max(dot(n, -light_direction), 0) * light)),
@@ -61,7 +63,7 @@ class Renderer {
   GLuint white_texture_ = 0;
   struct Locations {
     GLint view_projection = -1, model = -1, normal_matrix = -1, skinned = -1, eight_influences = -1,
-          palette = -1;
+          palette = -1, skinning = -1;
     GLint base_color_factor = -1, base_color_texture = -1, light_direction = -1, light_color = -1;
     GLint ambient_color = -1, alpha_mode = -1, alpha_cutoff = -1;
     GLint morph_targets = -1, morph_vertex_count = -1, morph_weights = -1, morph = -1;

@@ -14,7 +14,7 @@ namespace glskin::gpu {
 std::string capture_skinned_positions(const GlApi& gl, const scene::Primitive& primitive,
                                       const std::vector<glm::mat4>& palette, std::vector<glm::vec3>& out,
                                       std::vector<glm::vec3>* normals, const glm::mat4& model,
-                                      const std::vector<float>& morph_weights) {
+                                      const std::vector<float>& morph_weights, Skinning method) {
   out.clear();
   if (normals != nullptr) normals->clear();
   // Captured per vertex in vertex order: drop the indices and keep the attributes as they are.
@@ -72,6 +72,7 @@ std::string capture_skinned_positions(const GlApi& gl, const scene::Primitive& p
   gl.Uniform1i(gl.GetUniformLocation(program, "u_skinned"), gpu.has_joints ? 1 : 0);
   gl.Uniform1i(gl.GetUniformLocation(program, "u_eight_influences"), gpu.has_joints1 ? 1 : 0);
   gl.Uniform1i(gl.GetUniformLocation(program, "u_palette"), 0);
+  gl.Uniform1i(gl.GetUniformLocation(program, "u_skinning"), method == Skinning::Dqs ? 1 : 0);
   gl.ActiveTexture(GL_TEXTURE0);
   gl.BindTexture(GL_TEXTURE_BUFFER, gpu_palette.texture);
   const int targets = std::min(

@@ -3,6 +3,7 @@
 #pragma once
 
 #include "gpu/gl_api.hpp"
+#include "gpu/skinning.hpp"
 #include "scene/asset.hpp"
 
 #include <glm/glm.hpp>
@@ -17,11 +18,14 @@ namespace glskin::gpu {
 // (position + sum_t morph_weights[t] * target_t, the first kMaxMorphTargets targets), or `model` * position
 // when the primitive has no joints. `normals`, when given, receives the transformed (unnormalized) normals; a
 // primitive without normals gets zero normals here (flat normals need unshared vertices). Needs a current
-// context; returns "" or the reason. Builds and frees its own GL objects: a test tool, not a per-frame path.
+// context; returns "" or the reason. `method` Dqs runs skin.vert's dual quaternion path (normals then
+// come out rotated, unit length when the input normal is). Builds and frees its own GL objects: a test tool,
+// not a per-frame path.
 std::string capture_skinned_positions(const GlApi& gl, const scene::Primitive& primitive,
                                       const std::vector<glm::mat4>& palette, std::vector<glm::vec3>& out,
                                       std::vector<glm::vec3>* normals = nullptr,
                                       const glm::mat4& model = glm::mat4(1.0f),
-                                      const std::vector<float>& morph_weights = {});
+                                      const std::vector<float>& morph_weights = {},
+                                      Skinning method = Skinning::Lbs);
 
 }  // namespace glskin::gpu

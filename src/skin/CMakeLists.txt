@@ -1,6 +1,7 @@
-# glskin_skin: CPU reference skinning (LBS) and animated bounds.
+# glskin_skin: CPU reference skinning (LBS, DQS) and animated bounds.
 add_library(glskin_skin STATIC
   bounds.cpp
+  dqs.cpp
   lbs.cpp
 )
 target_link_libraries(glskin_skin PUBLIC glskin_anim)

@@ -1,0 +1,154 @@
+#include "skin/dqs.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace glskin::skin {
+
+namespace {
+
+inline glm::vec4 as_vec4(const glm::quat& q) {
+  return glm::vec4(q.x, q.y, q.z, q.w);
+}
+
+// The cofactor normal transform of lbs.cpp: det · M⁻ᵀ n, sign-corrected, normalized.
+inline glm::vec3 transform_normal(const glm::mat4& m, const glm::vec3& n) {
+  const glm::vec3 c0(m[0]), c1(m[1]), c2(m[2]);
+  const glm::vec3 x = glm::cross(c1, c2), y = glm::cross(c2, c0), z = glm::cross(c0, c1);
+  glm::vec3 r = x * n.x + y * n.y + z * n.z;
+  if (glm::dot(c0, x) < 0.0f) r = -r;
+  const float len = glm::length(r);
+  return len > 0.0f ? r / len : r;
+}
+
+struct Influences {
+  const glm::u16vec4* joints[2];
+  const glm::vec4* weights[2];
+  int sets;
+};
+
+// Thread-local scratch so repeated calls allocate nothing once it has grown (one per thread, so a
+// thread pool may skin in parallel).
+struct Scratch {
+  std::vector<math::DualQuat> dq;
+  std::vector<uint8_t> rigid;
+};
+
+}  // namespace
+
+bool is_rigid(const glm::mat4& m) {
+  const glm::vec3 c0(m[0]), c1(m[1]), c2(m[2]);
+  const float tol = 2.0f * kRigidTolerance;
+  return std::abs(glm::dot(c0, c0) - 1.0f) <= tol && std::abs(glm::dot(c1, c1) - 1.0f) <= tol &&
+         std::abs(glm::dot(c2, c2) - 1.0f) <= tol && std::abs(glm::dot(c0, c1)) <= tol &&
+         std::abs(glm::dot(c0, c2)) <= tol && std::abs(glm::dot(c1, c2)) <= tol &&
+         glm::dot(glm::cross(c0, c1), c2) > 0.0f;
+}
+
+void dual_quat_palette(const std::vector<glm::mat4>& palette, std::vector<math::DualQuat>& out,
+                       std::vector<uint8_t>& rigid) {
+  out.resize(palette.size());
+  rigid.resize(palette.size());
+  for (size_t j = 0; j < palette.size(); ++j) {
+    rigid[j] = is_rigid(palette[j]) ? 1 : 0;
+    out[j] = rigid[j] ? math::dual_quat_from_mat4(palette[j]) : math::DualQuat{};
+  }
+}
+
+void skin_primitive_dqs(const scene::Primitive& prim, const std::vector<glm::mat4>& palette,
+                        const std::vector<float>& morph_weights, std::vector<glm::vec3>& positions,
+                        std::vector<glm::vec3>* normals) {
+  thread_local Scratch scratch;
+  const size_t count = prim.positions.size();
+  const bool with_normals = normals != nullptr && prim.normals.size() == count;
+  positions.resize(count);
+  if (normals != nullptr) normals->resize(with_normals ? count : 0);
+
+  const bool skinned = prim.joints0.size() == count && prim.weights0.size() == count;
+  const bool eight = skinned && prim.joints1.size() == count && prim.weights1.size() == count;
+  const size_t morphs = std::min(prim.targets.size(), morph_weights.size());
+  if (skinned) dual_quat_palette(palette, scratch.dq, scratch.rigid);
+  const size_t joint_count = palette.size();
+
+  for (size_t v = 0; v < count; ++v) {
+    glm::vec3 p = prim.positions[v];
+    glm::vec3 n = with_normals ? prim.normals[v] : glm::vec3(0.0f);
+    for (size_t t = 0; t < morphs; ++t) {
+      const float w = morph_weights[t];
+      if (w == 0.0f) continue;
+      const scene::MorphTarget& target = prim.targets[t];
+      if (target.positions.size() == count) p += w * target.positions[v];
+      if (with_normals && target.normals.size() == count) n += w * target.normals[v];
+    }
+    if (!skinned) {
+      positions[v] = p;
+      if (with_normals) {
+        const float len = glm::length(n);
+        (*normals)[v] = len > 0.0f ? n / len : n;
+      }
+      continue;
+    }
+
+    const Influences in{{&prim.joints0[v], eight ? &prim.joints1[v] : nullptr},
+                        {&prim.weights0[v], eight ? &prim.weights1[v] : nullptr},
+                        eight ? 2 : 1};
+    bool all_rigid = true;
+    for (int s = 0; s < in.sets; ++s)
+      for (int i = 0; i < 4; ++i) {
+        const uint16_t j = (*in.joints[s])[i];
+        if ((*in.weights[s])[i] != 0.0f && j < joint_count && !scratch.rigid[j]) all_rigid = false;
+      }
+
+    if (!all_rigid) {  // linear blending, exactly as skin_primitive
+      glm::mat4 m(0.0f);
+      for (int s = 0; s < in.sets; ++s)
+        for (int i = 0; i < 4; ++i) {
+          const uint16_t j = (*in.joints[s])[i];
+          const float w = (*in.weights[s])[i];
+          if (w != 0.0f && j < joint_count)
+            for (int c = 0; c < 4; ++c) m[c] += w * palette[j][c];
+        }
+      positions[v] = glm::vec3(m[0]) * p.x + glm::vec3(m[1]) * p.y + glm::vec3(m[2]) * p.z + glm::vec3(m[3]);
+      if (with_normals) (*normals)[v] = transform_normal(m, n);
+      continue;
+    }
+
+    glm::vec4 real(0.0f), dual(0.0f), pivot(0.0f);
+    bool have_pivot = false;
+    for (int s = 0; s < in.sets; ++s)
+      for (int i = 0; i < 4; ++i) {
+        const uint16_t j = (*in.joints[s])[i];
+        float w = (*in.weights[s])[i];
+        if (w == 0.0f || j >= joint_count) continue;
+        const glm::vec4 r = as_vec4(scratch.dq[j].real);
+        if (!have_pivot) {
+          pivot = r;
+          have_pivot = true;
+        } else if (glm::dot(r, pivot) < 0.0f) {
+          w = -w;
+        }
+        real += w * r;
+        dual += w * as_vec4(scratch.dq[j].dual);
+      }
+    const float len = glm::length(real);
+    if (len == 0.0f) {  // no valid influence: like LBS's zero matrix, the origin
+      positions[v] = glm::vec3(0.0f);
+      if (with_normals) (*normals)[v] = glm::vec3(0.0f);
+      continue;
+    }
+    real /= len;
+    dual /= len;
+    // Rotation by the unit quaternion (r, w): v' = v + 2 r × (r × v + w v); translation
+    // t = 2 (w_r d − w_d r + r × d), the vector part of 2 q_d q̄_r (Kavan et al. 2008, Algorithm 1).
+    const glm::vec3 r(real), d(dual);
+    const glm::vec3 t = 2.0f * (real.w * d - dual.w * r + glm::cross(r, d));
+    positions[v] = p + 2.0f * glm::cross(r, glm::cross(r, p) + real.w * p) + t;
+    if (with_normals) {
+      const glm::vec3 rn = n + 2.0f * glm::cross(r, glm::cross(r, n) + real.w * n);
+      const float nl = glm::length(rn);
+      (*normals)[v] = nl > 0.0f ? rn / nl : rn;
+    }
+  }
+}
+
+}  // namespace glskin::skin
