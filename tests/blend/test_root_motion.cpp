@@ -110,6 +110,27 @@ TEST(RootMotion, TurningClipWalksACircle) {
   expect_rotation(local[kHips].rotation, glm::quat(1, 0, 0, 0), 1e-4f);
 }
 
+TEST(RootMotion, OnceStopsAndBackwardsLoopsWalkBackwards) {
+  const scene::Asset asset = robot();
+  anim::RootMotion m;
+  ASSERT_EQ(m.init(asset, kWalk), "");
+  anim::Playback once;
+  once.mode = anim::PlayMode::Once;
+  once.time = 0.8f;
+  anim::PlaybackEvents e = anim::advance(once, kWalkDuration, 0.5f);  // 0.8 → the end at 1.0
+  EXPECT_TRUE(e.ended);
+  expect_motion(m.step(0.8f, once, e), {0, 0.2f * kWalkStride}, 0);
+  e = anim::advance(once, kWalkDuration, 0.5f);  // stays at the end: no motion
+  expect_motion(m.step(1.0f, once, e), {0, 0}, 0);
+
+  anim::Playback back;
+  back.time = 0.2f;
+  back.speed = -1.0f;
+  e = anim::advance(back, kWalkDuration, 0.4f);  // 0.2 → -0.2 = 0.8 of the loop before
+  EXPECT_EQ(e.wraps, -1);
+  expect_motion(m.step(0.2f, back, e), {0, -0.4f * kWalkStride}, 0);
+}
+
 TEST(RootMotion, PingPongWalksBackTheWayItCame) {
   const scene::Asset asset = robot();
   anim::RootMotion m;
