@@ -102,9 +102,10 @@ inline glm::vec3 reachable_target(TestChain c, unsigned seed, glm::quat* orienta
   std::mt19937 rng(seed);
   for (int node : c.chain.nodes) c.local[node].rotation = random_rotation(rng, 1.2f) * c.local[node].rotation;
   const glm::mat4 w = fk(c).back();
-  if (orientation)
+  if (orientation) {
     *orientation = glm::quat_cast(glm::mat3(glm::normalize(glm::vec3(w[0])), glm::normalize(glm::vec3(w[1])),
                                             glm::normalize(glm::vec3(w[2]))));
+  }
   return glm::vec3(w[3]);
 }
 

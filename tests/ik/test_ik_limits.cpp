@@ -139,4 +139,23 @@ TEST(Limits, TwoBoneBendsAStraightHingeTheAllowedWay) {
   }
 }
 
+// A real knee's hinge axis is rarely square to the bones. The two-bone solver turns the knee about its
+// hinge, so it still reaches exactly: the target is the tip of the same chain with the knee turned
+// 0.9 rad about that hinge and the hip turned arbitrarily.
+TEST(Limits, TwoBoneIsExactForATiltedHinge) {
+  TestChain c = rig_chain(3, 17);
+  const glm::quat knee_rest = c.local[c.chain.nodes[1]].rotation;
+  const glm::vec3 axis = glm::normalize(glm::vec3(1.0f, 0.6f, 0.3f));  // in the knee's frame, tilted
+  c.chain.limits[1] = hinge_limit(knee_rest, axis, -0.2f, 1.5f);
+  TestChain posed = c;
+  posed.local[c.chain.nodes[1]].rotation = knee_rest * glm::angleAxis(0.9f, axis);
+  posed.local[c.chain.nodes[0]].rotation =
+      aa(0.7f, {0.2f, 1.0f, -0.4f}) * posed.local[c.chain.nodes[0]].rotation;
+  const glm::vec3 target = tip(posed);
+  const Result r = solve_chain(c.chain, c.local, c.parent, Target{target}, Solver::TwoBone);
+  EXPECT_TRUE(r.reached) << r.error;
+  EXPECT_LE(glm::length(tip(c) - target), 1e-5f * chain_length(c));
+  expect_within(c.chain.limits[1], c.local[c.chain.nodes[1]].rotation, 1e-4f);
+}
+
 }  // namespace

@@ -60,8 +60,9 @@ std::string make_chain(const scene::Asset& asset, int root, int tip, Chain& out)
       out.nodes = std::move(path);
       out.root_parent = parent[root];
       out.limits.assign(out.nodes.size(), JointLimit{});
-      for (size_t j = 0; j < out.nodes.size(); ++j)
+      for (size_t j = 0; j < out.nodes.size(); ++j) {
         out.limits[j].reference = asset.nodes[out.nodes[j]].rest.rotation;
+      }
       return "";
     }
   }

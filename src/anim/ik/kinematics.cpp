@@ -9,8 +9,9 @@ namespace glskin::anim::ik::detail {
 
 namespace {
 
-// Gram-Schmidt on the columns: the rotation of a 3×3 with scale (exact for any scale along the
-// matrix's own axes, which is what T·R·S products with per-joint scale give along one joint).
+// Gram-Schmidt on the columns: the rotation part of a 3×3. Exact when the columns are orthogonal (a
+// rotation times a scale along its own axes: R·S, and any product with uniform scale); under
+// non-uniform scale of an ancestor the columns shear and this is the rotation that keeps column x.
 template <typename M>
 M orthonormalize(const M& m) {
   using V = typename M::col_type;
@@ -54,8 +55,9 @@ glm::quat rotation_between(const glm::vec3& a, const glm::vec3& b, const glm::ve
   const float d = glm::dot(u, v);
   if (d < -0.999999f) {
     glm::vec3 axis = perpendicular(preferred_axis, u);
-    if (glm::length(axis) < 1e-6f)
+    if (glm::length(axis) < 1e-6f) {
       axis = glm::cross(u, std::abs(u.x) < 0.9f ? glm::vec3(1, 0, 0) : glm::vec3(0, 1, 0));
+    }
     return axis_angle(glm::normalize(axis), std::numbers::pi_v<float>);
   }
   // q = (1 + u·v, u × v) normalized is the half-angle rotation u → v.
@@ -106,8 +108,9 @@ void ChainPose::rotate(int i, const glm::quat& delta) {
   const glm::dmat3 change = orthonormalize(glm::inverse(a) * r * a);
   glm::quat& q = rotation(i);
   const glm::quat next(glm::normalize(glm::quat_cast(change) * glm::dquat(q)));
-  if (std::isfinite(next.w) && std::isfinite(next.x) && std::isfinite(next.y) && std::isfinite(next.z))
+  if (std::isfinite(next.w) && std::isfinite(next.x) && std::isfinite(next.y) && std::isfinite(next.z)) {
     q = next;
+  }
   clamp(i);
 }
 

@@ -137,8 +137,9 @@ Result solve_chain(const Chain& chain, std::vector<scene::Transform>& local,
                    const Options& options_in, Workspace& ws) {
   const int n = static_cast<int>(chain.nodes.size());
   if (n < 2) return invalid("ik: a chain needs at least two joints");
-  if (solver == Solver::TwoBone && n != 3)
+  if (solver == Solver::TwoBone && n != 3) {
     return invalid("ik: two-bone needs a chain of exactly three joints");
+  }
   for (int node : chain.nodes) {
     if (node < 0 || node >= static_cast<int>(local.size())) return invalid("ik: chain node outside the pose");
     const scene::Transform& t = local[node];
@@ -168,7 +169,9 @@ Result solve_chain(const Chain& chain, std::vector<scene::Transform>& local,
 
   Result r;
   r.status = Status::MaxIterations;
-  if (solver == Solver::TwoBone) {
+  if (o.weight == 0.0f) {
+    // Fully the animation: nothing to solve; report the error of the pose as it is.
+  } else if (solver == Solver::TwoBone) {
     detail::two_bone_solve(pose, target);
     r.iterations = 1;
   } else {
@@ -211,7 +214,7 @@ Result solve_chain(const Chain& chain, std::vector<scene::Transform>& local,
       }
     }
   }
-  if (!orientation_in_loop) detail::orient_tip(pose, target);
+  if (!orientation_in_loop && o.weight > 0.0f) detail::orient_tip(pose, target);
 
   if (o.weight < 1.0f) {
     blend_rotations(chain, std::span<const glm::quat>(ws.incoming.data(), n), local, o.weight);
