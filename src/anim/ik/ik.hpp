@@ -99,6 +99,11 @@ class Workspace {
 // Solves `chain` in place on `local` (one Transform per node, like anim::Pose::local).
 // `root_parent_world` is the world matrix of the root's parent (identity for a scene root; with the
 // evaluator, pose.world[chain.root_parent]). Every joint is clamped to its limit after every step.
+// Stopping rule: the tolerance is met, max_iterations ran out, or the error stalled. A target out of
+// reach gives the straight chain pointing at it (set directly: iterating toward it is slow, as the
+// fully stretched chain is a singularity). A straight chain with a target inside its reach is bent a
+// little first (0.2 rad per inner joint), since no solver can leave that singularity by itself.
+// options.weight < 1 blends the result with the incoming rotations (see blend_rotations).
 // Bad input (a chain index outside `local`, a chain of fewer than two joints, the two-bone solver on
 // a chain that is not three joints, a non-finite target or pose) returns InvalidInput and changes
 // nothing. No output is ever NaN.
