@@ -25,6 +25,15 @@ namespace glskin::anim {
 // of at most 1/120 s over the fade window, so evaluate(t) stays a pure function of t.
 //
 // The asset (compute_hierarchy done) must outlive this object. init() allocates; evaluate() does not.
+//
+// In a command (the whole integration):
+//   anim::BlendTexts texts{opt.value_or("blend", ""), opt.value_or("crossfade", ""),
+//                          opt.value_or("additive", ""), opt.value_or("mask", ""), opt.has("root-motion")};
+//   anim::BlendOptions options;
+//   if (std::string e = anim::parse_blend_options(asset, texts, animation, options); !e.empty()) fail(e);
+//   anim::BlendEvaluator blender;
+//   if (std::string e = blender.init(asset, options); !e.empty()) fail(e);
+//   for (float t : times) { const anim::Pose& pose = blender.evaluate(t); ... }
 class BlendEvaluator {
  public:
   std::string init(const scene::Asset& asset, const BlendOptions& options);
