@@ -1,1 +1,15 @@
-# glskin_demo: the lecture's demo pictures (to be written)
+# glskin_demo: the lecture's demo pictures (`glskin demo NAME`). Each demo fills a DemoScene from the
+# math and path libraries; DemoRenderer draws it with the gpu renderer. No GL calls here.
+add_library(glskin_demo STATIC
+  demo.cpp
+  demo_scene.cpp
+  demo_renderer.cpp
+  geometry.cpp
+  layout.cpp
+  palette.cpp
+  demo_curves.cpp
+  demo_speed.cpp
+  demo_path_frames.cpp
+  demo_rotation.cpp
+)
+target_link_libraries(glskin_demo PUBLIC glskin_gpu glskin_math glskin_anim_path glskin_anim glskin_image)

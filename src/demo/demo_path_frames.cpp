@@ -1,0 +1,110 @@
+// path-frames: a paper plane flying along a (2,3) torus knot, twice: oriented by the Frenet frame
+// (left) and by rotation-minimizing frames (right, double reflection). A ribbon along each path is
+// spanned by the frame's normal, light on the binormal side and dark on the other: where the Frenet
+// frame spins about the tangent the ribbon twists and shows both faces; the RMF ribbon hardly turns.
+#include "anim/path/frames.hpp"
+#include "anim/path/path_animation.hpp"
+#include "anim/path/torus_knot.hpp"
+#include "demo/demo.hpp"
+#include "demo/geometry.hpp"
+#include "demo/layout.hpp"
+#include "demo/palette.hpp"
+
+#include <glm/gtc/matrix_transform.hpp>
+
+#include <cmath>
+#include <cstdio>
+#include <vector>
+
+namespace glskin::demo {
+namespace {
+
+constexpr float kDuration = 12.0f;  // seconds for one lap (Demo::duration)
+constexpr int kRibbonSamples = 600;
+constexpr int kFrameMarks = 12;  // T/N/B axes at this many equally spaced places
+constexpr float kRibbonHalfWidth = 0.17f;
+constexpr float kAxisLength = 0.42f;
+constexpr float kPlaneScale = 0.9f;
+const glm::vec2 kCell(6.4f, 6.0f);
+const glm::vec3 kRibbonFront = rgb(0xf2c14e);  // the binormal side, warm
+const glm::vec3 kRibbonBack = rgb(0x5b6f9e);   // the other side, cool
+
+glm::vec3 apply(const glm::mat4& m, const glm::vec3& p) {
+  return glm::vec3(m * glm::vec4(p, 1.0f));
+}
+
+void add_axes(DemoScene& scene, const glm::mat4& world, const anim::path::Frame& frame, float length,
+              float radius) {
+  const glm::vec3 o = apply(world, frame.position);
+  const glm::mat3 r(world);
+  const glm::vec3 axes[3] = {frame.tangent, frame.normal, frame.binormal};
+  const glm::vec3 colors_by_axis[3] = {colors::kAxisT, colors::kAxisN, colors::kAxisB};
+  for (int a = 0; a < 3; ++a)
+    scene.add(arrow(o, o + length * glm::normalize(r * axes[a]), radius, 0.32f * length),
+              {colors_by_axis[a]});
+}
+
+// The plane's local axes are the frame's (+Z along T, +X along N, +Y along B); it is lifted a little
+// off the ribbon along B so the ribbon does not cut it.
+void add_plane(DemoScene& scene, const glm::mat4& world, const anim::path::Frame& frame, float size,
+               const glm::vec3& color) {
+  scene::Primitive plane = paper_plane();
+  const glm::mat4 local = glm::translate(glm::mat4(1.0f), frame.position + 0.1f * size * frame.binormal) *
+                          glm::mat4_cast(frame.orientation) * glm::scale(glm::mat4(1.0f), glm::vec3(size));
+  transform(plane, world * local);
+  scene.add(plane, {color, 1.0f, true});
+}
+
+void add_flight(DemoScene& scene, const anim::path::PathAnimation& flight, const glm::mat4& world,
+                float time) {
+  const std::vector<anim::path::Frame> frames = flight.sample_frames(kRibbonSamples);
+  std::vector<glm::vec3> points, sides;
+  const glm::mat3 r(world);
+  for (const anim::path::Frame& f : frames) {
+    points.push_back(apply(world, f.position));
+    sides.push_back(kRibbonHalfWidth * glm::normalize(r * f.normal));
+  }
+  scene.add(ribbon(points, sides, false), {kRibbonFront});
+  scene.add(ribbon(points, sides, true), {kRibbonBack});
+
+  for (int i = 0; i < kFrameMarks; ++i) {
+    const float t = kDuration * static_cast<float>(i) / static_cast<float>(kFrameMarks);
+    add_axes(scene, world, flight.frame_at(t), kAxisLength, 0.018f);
+  }
+  const anim::path::Frame now = flight.frame_at(time);
+  add_plane(scene, world, now, kPlaneScale, colors::kObject);
+  add_axes(scene, world, now, 1.4f * kAxisLength, 0.026f);
+}
+
+}  // namespace
+
+void build_path_frames(float time, float aspect, DemoScene& scene) {
+  set_demo_lighting(scene);
+  const math::Curve knot = anim::path::torus_knot(2, 3, 2.0f, 0.8f);
+  // Both flights start with the same frame: the RMF's initial normal is Frenet's at u = 0.
+  const glm::vec3 initial_normal = anim::path::frenet_frame(knot, knot.u_begin).normal;
+  anim::path::PathAnimation frenet(knot, kDuration);
+  anim::path::PathAnimation rmf(knot, kDuration);
+  rmf.orient_rotation_minimizing(initial_normal, 2048);
+
+  // Seen from above at 42 degrees of elevation: the knot lies in XZ, turned so +Y leans to the viewer.
+  const glm::mat4 view_tilt = tilt(42.0f, 0.0f);
+  const glm::vec2 left = grid_cell_centre(0, 0, kCell), right = grid_cell_centre(1, 0, kCell);
+  for (const glm::vec2& c : {left, right}) add_panel(scene, c, 0.5f * kCell - glm::vec2(0.08f), -4.0f);
+  add_flight(scene, frenet, glm::translate(glm::mat4(1.0f), glm::vec3(left, 0.0f)) * view_tilt, time);
+  add_flight(scene, rmf, glm::translate(glm::mat4(1.0f), glm::vec3(right, 0.0f)) * view_tilt, time);
+
+  scene.camera = camera_for_rect({0.0f, -kCell.y}, {2.0f * kCell.x, 0.0f}, aspect, 0.01f);
+  char line[160];
+  std::snprintf(line, sizeof line, "a (2,3) torus knot, one lap in %.0f s at constant speed; t = %.2f s",
+                kDuration, time);
+  scene.add_legend(line);
+  scene.add_legend("left: Frenet frame (T = r'/|r'|, B = r' x r'' normalized, N = B x T): twists about T");
+  scene.add_legend(
+      "right: rotation-minimizing frame (double reflection), same start frame: no twist about T");
+  scene.add_legend(
+      "arrows: T red, N green, B blue; ribbon spanned by N, yellow face towards B, blue face away");
+  scene.add_legend("white: the paper plane now (nose +Z along T, wings +X along N, fin +Y along B)");
+}
+
+}  // namespace glskin::demo

@@ -1,0 +1,182 @@
+// rotation: one object turned through the same orientation keys three ways, and the gimbal-lock case.
+// Each sphere shows the trail of the tip of the object's nose (+Z, thick) and of its fin (+Y, thin),
+// dots at equal time steps, and the object itself at the chosen time.
+// Top row: Euler angles (order ZXY, the lecture's R = Rz(phi) Rx(theta) Ry(psi)) interpolated linearly,
+// quaternion slerp key to key, squad (C1 through the keys). Bottom row: two keys whose Euler path
+// passes through theta = 90 degrees (gimbal lock), interpolated by Euler angles and by slerp.
+#include "demo/demo.hpp"
+#include "demo/geometry.hpp"
+#include "demo/layout.hpp"
+#include "demo/palette.hpp"
+#include "math/euler.hpp"
+#include "math/quaternion.hpp"
+
+#include <glm/gtc/constants.hpp>
+#include <glm/gtc/matrix_transform.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <functional>
+#include <vector>
+
+namespace glskin::demo {
+namespace {
+
+constexpr float kDuration = 4.0f;  // Demo::duration: the whole key sequence
+constexpr int kTrailSamples = 240;
+constexpr int kTimeDots = 17;
+constexpr math::EulerOrder kOrder = math::EulerOrder::kZXY;
+const glm::vec2 kCell(3.0f, 2.8f);
+const glm::vec3 kShell = rgb(0x56627a);
+
+using Orientation = std::function<glm::quat(float s)>;  // s in [0, 1] over the whole sequence
+
+glm::vec3 degrees(float a, float b, float c) {
+  return glm::radians(glm::vec3(a, b, c));
+}
+
+// Keys of the top row (Euler angles in degrees, order ZXY).
+const std::vector<glm::vec3> kKeys = {degrees(0, 0, 0), degrees(80, 35, 20), degrees(40, -40, 120),
+                                      degrees(150, 20, 200)};
+// The gimbal-lock pair: theta goes from 30 to 150 degrees, through 90 at half time.
+const std::vector<glm::vec3> kLockKeys = {degrees(0, 30, 0), degrees(230, 150, 180)};
+
+// Piecewise: s in [0, 1] → segment i of n-1 and the local t.
+void segment(size_t keys, float s, size_t& i, float& t) {
+  const float u = std::clamp(s, 0.0f, 1.0f) * static_cast<float>(keys - 1);
+  i = std::min(static_cast<size_t>(u), keys - 2);
+  t = u - static_cast<float>(i);
+}
+
+Orientation euler_interpolation(const std::vector<glm::vec3>& keys) {
+  return [keys](float s) {
+    size_t i;
+    float t;
+    segment(keys.size(), s, i, t);
+    return math::euler_to_quat(keys[i] + t * (keys[i + 1] - keys[i]), kOrder);
+  };
+}
+
+std::vector<glm::quat> key_quats(const std::vector<glm::vec3>& keys) {
+  std::vector<glm::quat> q;
+  for (const glm::vec3& k : keys) q.push_back(math::euler_to_quat(k, kOrder));
+  return q;
+}
+
+Orientation slerp_interpolation(const std::vector<glm::vec3>& keys) {
+  return [q = key_quats(keys)](float s) {
+    size_t i;
+    float t;
+    segment(q.size(), s, i, t);
+    return math::slerp(q[i], q[i + 1], t);
+  };
+}
+
+Orientation squad_interpolation(const std::vector<glm::vec3>& keys) {
+  return [spline = math::SquadSpline(key_quats(keys))](float s) {
+    return spline.evaluate(std::clamp(s, 0.0f, 1.0f) * static_cast<float>(spline.key_count() - 1));
+  };
+}
+
+struct Trail {
+  Orientation orientation;
+  glm::vec3 color;
+};
+
+glm::vec3 apply(const glm::mat4& m, const glm::vec3& p) {
+  return glm::vec3(m * glm::vec4(p, 1.0f));
+}
+
+// One sphere panel: trails (each its colour), key markers, time dots, the object at s_now (of the first
+// trail).
+void add_sphere_panel(DemoScene& scene, const glm::vec2& centre, const std::vector<Trail>& trails,
+                      const std::vector<glm::vec3>& keys, float s_now) {
+  add_panel(scene, centre, 0.5f * kCell - glm::vec2(0.05f), -3.0f);
+  const glm::mat4 world = glm::translate(glm::mat4(1.0f), glm::vec3(centre, 0.0f)) * tilt(28.0f, -35.0f) *
+                          glm::scale(glm::mat4(1.0f), glm::vec3(1.05f));
+
+  // Guides: equator and one meridian of the unit sphere, 1-px lines.
+  constexpr int kGuideSegments = 72;
+  for (int g = 0; g < 2; ++g)
+    for (int i = 0; i < kGuideSegments; ++i) {
+      const auto circle = [g](float a) {
+        const float c = std::cos(a), s = std::sin(a);
+        return g == 0 ? glm::vec3(c, 0, s) : g == 1 ? glm::vec3(c, s, 0) : glm::vec3(0, s, c);
+      };
+      const float a0 = glm::two_pi<float>() * static_cast<float>(i) / kGuideSegments;
+      const float a1 = glm::two_pi<float>() * static_cast<float>(i + 1) / kGuideSegments;
+      scene.add_line(apply(world, circle(a0)), apply(world, circle(a1)), rgb(0x4a5466));
+    }
+
+  for (const Trail& trail : trails) {
+    std::vector<glm::vec3> nose, fin;
+    for (int i = 0; i < kTrailSamples; ++i) {
+      const glm::quat q = trail.orientation(static_cast<float>(i) / static_cast<float>(kTrailSamples - 1));
+      nose.push_back(apply(world, math::quat_rotate(q, {0, 0, 1})));
+      fin.push_back(apply(world, math::quat_rotate(q, {0, 1, 0})));
+    }
+    add_polyline(scene, nose, 0.028f, trail.color);
+    add_polyline(scene, fin, 0.013f, mix_color(trail.color, glm::vec3(1.0f), 0.45f));
+    std::vector<glm::vec3> dots;
+    for (int i = 0; i < kTimeDots; ++i) {
+      const glm::quat q = trail.orientation(static_cast<float>(i) / static_cast<float>(kTimeDots - 1));
+      dots.push_back(apply(world, math::quat_rotate(q, {0, 0, 1})));
+    }
+    add_markers(scene, dots, 0.045f, mix_color(trail.color, glm::vec3(0.0f), 0.35f));
+  }
+  std::vector<glm::vec3> key_tips;
+  for (const glm::quat& q : key_quats(keys))
+    key_tips.push_back(apply(world, math::quat_rotate(q, {0, 0, 1})));
+  add_markers(scene, key_tips, 0.07f, colors::kControlPoint);
+
+  // The object now: the paper plane and its nose (+Z) and fin (+Y) axes out to the sphere.
+  const glm::quat q = trails.front().orientation(s_now);
+  scene::Primitive plane = paper_plane();
+  transform(plane, world * glm::mat4_cast(q) * glm::scale(glm::mat4(1.0f), glm::vec3(0.7f)));
+  scene.add(plane, {mix_color(colors::kObject, trails.front().color, 0.25f), 1.0f, true});
+  const glm::vec3 o = apply(world, glm::vec3(0.0f));
+  scene.add(arrow(o, apply(world, math::quat_rotate(q, {0, 0, 1})), 0.02f, 0.14f), {colors::kAxisT});
+  scene.add(arrow(o, apply(world, 0.6f * math::quat_rotate(q, {0, 1, 0})), 0.016f, 0.1f), {colors::kAxisB});
+
+  // The shell last: translucent, so trails on the far side show through dimmed.
+  scene::Primitive shell = sphere(glm::vec3(0.0f), 1.0f, 40, 24);
+  transform(shell, world);
+  scene.add(shell, {kShell, 0.22f, false});
+}
+
+}  // namespace
+
+void build_rotation(float time, float aspect, DemoScene& scene) {
+  set_demo_lighting(scene);
+  const float s = std::clamp(time / kDuration, 0.0f, 1.0f);
+  add_sphere_panel(scene, grid_cell_centre(0, 0, kCell), {{euler_interpolation(kKeys), colors::kEuler}},
+                   kKeys, s);
+  add_sphere_panel(scene, grid_cell_centre(1, 0, kCell), {{slerp_interpolation(kKeys), colors::kSlerp}},
+                   kKeys, s);
+  add_sphere_panel(scene, grid_cell_centre(2, 0, kCell), {{squad_interpolation(kKeys), colors::kSquad}},
+                   kKeys, s);
+  add_sphere_panel(scene, grid_cell_centre(0, 1, kCell), {{euler_interpolation(kLockKeys), colors::kEuler}},
+                   kLockKeys, s);
+  add_sphere_panel(scene, grid_cell_centre(1, 1, kCell), {{slerp_interpolation(kLockKeys), colors::kSlerp}},
+                   kLockKeys, s);
+  add_sphere_panel(
+      scene, grid_cell_centre(2, 1, kCell),
+      {{euler_interpolation(kLockKeys), colors::kEuler}, {slerp_interpolation(kLockKeys), colors::kSlerp}},
+      kLockKeys, s);
+
+  scene.camera = camera_for_rect({0.0f, -2.0f * kCell.y}, {3.0f * kCell.x, 0.0f}, aspect, 0.01f);
+  char line[200];
+  std::snprintf(line, sizeof line,
+                "t = %.2f s of %.0f s; trails: thick = tip of the nose (+Z), thin = tip of the fin (+Y)",
+                time, kDuration);
+  scene.add_legend(line);
+  scene.add_legend(
+      "top row, 4 keys (white): orange Euler angles ZXY lerped | cyan slerp key to key | magenta squad");
+  scene.add_legend(
+      "bottom row, 2 keys, Euler path through theta = 90 deg (gimbal lock): orange Euler | cyan slerp | "
+      "both");
+  scene.add_legend("dark dots: equal time steps; arrows: the object's +Z (red) and +Y (blue) now");
+}
+
+}  // namespace glskin::demo

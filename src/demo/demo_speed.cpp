@@ -1,0 +1,86 @@
+// speed: where equal time steps land on one curve. The keys are unevenly spaced and the Catmull-Rom
+// spline gives each key interval the same parameter range, so the raw parameter crawls through the
+// short intervals and races through the long ones; arc-length parametrization (u(s) from the
+// ArcLengthTable) spaces the markers evenly; the velocity curve (ease in, cruise, ease out) bunches
+// them at both ends.
+#include "demo/demo.hpp"
+#include "demo/geometry.hpp"
+#include "demo/layout.hpp"
+#include "demo/palette.hpp"
+#include "math/arc_length.hpp"
+#include "math/easing.hpp"
+#include "math/hermite.hpp"
+
+#include <cstdio>
+#include <vector>
+
+namespace glskin::demo {
+namespace {
+
+constexpr int kMarkers = 21;  // t = 0, 0.05, ..., 1
+constexpr float kRowHeight = 1.55f;
+constexpr float kCurveRadius = 0.022f;
+constexpr float kMarkerRadius = 0.085f;
+// Ease in over the first 30 %, cruise, ease out over the last 30 % of the time.
+constexpr float kEaseIn = 0.3f, kEaseOut = 0.7f;
+
+// Short key intervals on the left, long ones on the right.
+const std::vector<glm::vec3> kKeys = {
+    {0.0f, 0.0f, 0.0f},  {0.45f, 0.35f, 0.0f}, {0.9f, 0.05f, 0.0f},
+    {1.5f, -0.3f, 0.0f}, {4.2f, 0.35f, 0.0f},  {8.0f, -0.1f, 0.0f},
+};
+
+}  // namespace
+
+void build_speed(float, float aspect, DemoScene& scene) {
+  set_demo_lighting(scene);
+  const std::vector<math::KeyTangents> tangents = math::symmetric_tangents(math::catmull_rom_tangents(kKeys));
+  const math::Curve curve = math::hermite_spline_curve(kKeys, tangents);
+  const math::ArcLengthTable table(curve, 128);
+  const math::VelocityCurve velocity(kEaseIn, kEaseOut);
+
+  const glm::vec3 colors_by_row[3] = {colors::kBezier, colors::kCatmullRom, colors::kHermite};
+  const std::vector<glm::vec3> polyline = math::sample_polyline(curve, 300);
+  for (int row = 0; row < 3; ++row) {
+    const glm::vec3 shift(0.0f, -kRowHeight * static_cast<float>(row), 0.0f);
+    add_panel(scene, glm::vec2(4.0f, shift.y), glm::vec2(4.4f, 0.5f * kRowHeight - 0.05f));
+    std::vector<glm::vec3> line = polyline;
+    for (glm::vec3& p : line) p += shift;
+    add_polyline(scene, line, kCurveRadius, colors::kPolygon);
+
+    std::vector<glm::vec3> markers;
+    for (int i = 0; i < kMarkers; ++i) {
+      const float t = static_cast<float>(i) / static_cast<float>(kMarkers - 1);
+      float u = 0.0f;
+      if (row == 0) {
+        u = curve.u_begin + t * (curve.u_end - curve.u_begin);  // raw parameter, u = t · u_end
+      } else if (row == 1) {
+        u = table.parameter_at(t * table.length());  // u(s), s = t · L
+      } else {
+        u = table.parameter_at_time(t, velocity);  // u(V(t) · L)
+      }
+      markers.push_back(curve.position(u) + shift);
+    }
+    // The first and last markers a little brighter, so the direction of travel reads.
+    add_markers(scene, markers, kMarkerRadius, colors_by_row[row]);
+    const glm::vec3 ends[2] = {markers.front(), markers.back()};
+    add_markers(scene, ends, 1.35f * kMarkerRadius, mix_color(colors_by_row[row], glm::vec3(1.0f), 0.55f));
+  }
+
+  scene.camera = camera_for_rect({-0.4f, -2.5f * kRowHeight}, {8.4f, 0.5f * kRowHeight}, aspect, 0.01f);
+  char line[160];
+  std::snprintf(line, sizeof line,
+                "%d markers at equal time steps t = 0, 0.05, ..., 1 on one Catmull-Rom spline", kMarkers);
+  scene.add_legend(line);
+  scene.add_legend("top, orange:   raw parameter u = t * u_end (bunched where the keys are close: left)");
+  scene.add_legend("middle, cyan:  arc length s = t * L, u = u(s) (evenly spaced)");
+  std::snprintf(line, sizeof line,
+                "bottom, magenta: velocity curve, ease in until t = %.1f, ease out after t = %.1f "
+                "(bunched at both ends)",
+                kEaseIn, kEaseOut);
+  scene.add_legend(line);
+  scene.add_legend(
+      "large light markers: t = 0 (left) and t = 1 (right); the keys: x = 0, 0.45, 0.9, 1.5, 4.2, 8");
+}
+
+}  // namespace glskin::demo
