@@ -145,6 +145,48 @@ void add_sphere_panel(DemoScene& scene, const glm::vec2& centre, const std::vect
   scene.add(shell, {kShell, 0.22f, false});
 }
 
+// The turning speed |dq/dt| as an angle per second over the whole sequence, one graph per trail,
+// scaled so the fastest fills the panel: slerp turns at a constant rate, Euler angles race near the lock.
+// Returns that fastest speed (degrees per second) for the legend.
+float add_speed_plot(DemoScene& scene, const glm::vec2& centre, const std::vector<Trail>& trails,
+                     float s_now) {
+  add_panel(scene, centre, 0.5f * kCell - glm::vec2(0.05f), -3.0f);
+  const glm::vec2 origin = centre + glm::vec2(-1.2f, -1.05f);
+  const glm::vec2 extent(2.4f, 2.0f);
+  const glm::vec3 x_axis[2] = {glm::vec3(origin, 0.0f), glm::vec3(origin + glm::vec2(extent.x, 0.0f), 0.0f)};
+  const glm::vec3 y_axis[2] = {glm::vec3(origin, 0.0f), glm::vec3(origin + glm::vec2(0.0f, extent.y), 0.0f)};
+  add_polyline(scene, x_axis, 0.012f, colors::kPolygon);
+  add_polyline(scene, y_axis, 0.012f, colors::kPolygon);
+
+  constexpr int kSteps = 240;
+  std::vector<std::vector<float>> speeds(trails.size());
+  float fastest = 1e-6f;
+  for (size_t k = 0; k < trails.size(); ++k)
+    for (int i = 0; i <= kSteps; ++i) {
+      // A centred difference, clamped at the ends.
+      const float at = static_cast<float>(i) / kSteps,
+                  half_step = 0.01f;  // wider than a step: less float noise
+      const float a = std::max(0.0f, at - half_step), b = std::min(1.0f, at + half_step);
+      const float angle = math::quat_angle_between(trails[k].orientation(a), trails[k].orientation(b));
+      speeds[k].push_back(glm::degrees(angle) / ((b - a) * kDuration));
+      fastest = std::max(fastest, speeds[k].back());
+    }
+  for (size_t k = 0; k < trails.size(); ++k) {
+    std::vector<glm::vec3> graph;
+    for (int i = 0; i <= kSteps; ++i) {
+      const glm::vec2 p = origin + glm::vec2(extent.x * static_cast<float>(i) / kSteps,
+                                             0.95f * extent.y * speeds[k][static_cast<size_t>(i)] / fastest);
+      graph.push_back(glm::vec3(p, 0.02f * static_cast<float>(k + 1)));
+    }
+    add_polyline(scene, graph, 0.022f, trails[k].color);
+  }
+  // Now: a dot on the time axis and a thin line up the graph.
+  const glm::vec3 now(origin + glm::vec2(extent.x * s_now, 0.0f), 0.05f);
+  scene.add(sphere(now, 0.05f, 12, 8), {colors::kControlPoint});
+  scene.add_line(now, now + glm::vec3(0.0f, extent.y, 0.0f), rgb(0x6d788c));
+  return fastest;
+}
+
 }  // namespace
 
 void build_rotation(float time, float aspect, DemoScene& scene) {
@@ -160,10 +202,10 @@ void build_rotation(float time, float aspect, DemoScene& scene) {
                    kLockKeys, s);
   add_sphere_panel(scene, grid_cell_centre(1, 1, kCell), {{slerp_interpolation(kLockKeys), colors::kSlerp}},
                    kLockKeys, s);
-  add_sphere_panel(
+  const float fastest = add_speed_plot(
       scene, grid_cell_centre(2, 1, kCell),
       {{euler_interpolation(kLockKeys), colors::kEuler}, {slerp_interpolation(kLockKeys), colors::kSlerp}},
-      kLockKeys, s);
+      s);
 
   scene.camera = camera_for_rect({0.0f, -2.0f * kCell.y}, {3.0f * kCell.x, 0.0f}, aspect, 0.01f);
   char line[200];
@@ -174,8 +216,13 @@ void build_rotation(float time, float aspect, DemoScene& scene) {
   scene.add_legend(
       "top row, 4 keys (white): orange Euler angles ZXY lerped | cyan slerp key to key | magenta squad");
   scene.add_legend(
-      "bottom row, 2 keys, Euler path through theta = 90 deg (gimbal lock): orange Euler | cyan slerp | "
-      "both");
+      "bottom row, 2 keys, Euler path through theta = 90 deg (gimbal lock): orange Euler | cyan slerp");
+  std::snprintf(
+      line, sizeof line,
+      "bottom right: turning speed over time, orange Euler vs cyan slerp (graph top = %.0f deg/s; white dot: "
+      "now)",
+      fastest);
+  scene.add_legend(line);
   scene.add_legend("dark dots: equal time steps; arrows: the object's +Z (red) and +Y (blue) now");
 }
 
