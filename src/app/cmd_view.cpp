@@ -21,7 +21,7 @@ const CommandSpec kSpec = {
         {"joint", "NAME|NODE", "pick this joint at the start (its axes and TRS are shown)"},
         {"size", "WxH", "window size in pixels (default 1280x800)"},
         {"background", "RRGGBB", "background colour, sRGB hex (default 30343c, as render)"},
-        {"demo", "NAME", "show one of the lecture demos instead of a model (not yet)"},
+        {"demo", "NAME", "show a lecture demo instead of a model (see glskin demo --list)"},
         {"time", "T", "start paused at T seconds (as render --time)"},
         {"exit-after-frames", "N", "render N frames, then exit 0 (scripting and tests)"},
         {"screenshot", "PATH",
@@ -46,11 +46,9 @@ int run_view(const Args& args) {
   }
   viewer::ViewerOptions options;
   if (!opt.positional().empty()) options.model = opt.positional()[0];
-  if (auto d = opt.value("demo"))
-    return fail_usage("view", "--demo " + *d +
-                                  ": not yet: the lecture demos are not hooked into the viewer; "
-                                  "'glskin demo " +
-                                  *d + "' renders them headless");
+  options.demo = opt.value_or("demo", "");
+  if (!options.demo.empty() && !options.model.empty())
+    return fail_usage("view", "give either MODEL or --demo NAME, not both");
   options.animation = opt.value_or("animation", "");
   options.joint = opt.value_or("joint", "");
   if (auto s = opt.value("size"); s && !parse_size(*s, options.width, options.height))

@@ -15,9 +15,16 @@ add_library(glskin_viewer STATIC
   normals_overlay.cpp
   screenshot.cpp
   panel.cpp
+  demo_view.cpp
   viewer.cpp
 )
 target_link_libraries(glskin_viewer
   PUBLIC glskin_options glskin_gltf glskin_anim glskin_skin glskin_gpu glskin_context glskin_image
   PRIVATE glfw PkgConfig::IMGUI
 )
+# The lecture demos (`view --demo NAME`) when their library is part of the build (src/demo is added
+# before src/viewer at the top level).
+if(TARGET glskin_demo)
+  target_link_libraries(glskin_viewer PRIVATE glskin_demo)
+  target_compile_definitions(glskin_viewer PRIVATE GLSKIN_VIEWER_HAS_DEMO)
+endif()

@@ -65,6 +65,22 @@ void timeline(Playback& playback) {
   }
 }
 
+// Play/pause, steps, loop, bind pose, speed and the timeline.
+void transport(Playback& playback) {
+  if (ImGui::Button(playback.playing ? "Pause" : "Play")) playback.playing = !playback.playing;
+  ImGui::SameLine();
+  if (ImGui::ArrowButton("##back", ImGuiDir_Left)) playback.step(-1);
+  ImGui::SameLine();
+  if (ImGui::ArrowButton("##forward", ImGuiDir_Right)) playback.step(1);
+  ImGui::SameLine();
+  ImGui::Checkbox("loop", &playback.loop);
+  ImGui::SameLine();
+  ImGui::Checkbox("bind pose", &playback.bind_pose);
+  ImGui::SetNextItemWidth(-60.0f);
+  ImGui::SliderFloat("speed", &playback.speed, 0.0f, 4.0f, "%.2fx");
+  timeline(playback);
+}
+
 void animation_section(const Model& model, Playback& playback, Actions& actions) {
   const scene::Asset& asset = *model.asset;
   const int current = playback.animation();
@@ -87,18 +103,7 @@ void animation_section(const Model& model, Playback& playback, Actions& actions)
     }
     ImGui::EndCombo();
   }
-  if (ImGui::Button(playback.playing ? "Pause" : "Play")) playback.playing = !playback.playing;
-  ImGui::SameLine();
-  if (ImGui::ArrowButton("##back", ImGuiDir_Left)) playback.step(-1);
-  ImGui::SameLine();
-  if (ImGui::ArrowButton("##forward", ImGuiDir_Right)) playback.step(1);
-  ImGui::SameLine();
-  ImGui::Checkbox("loop", &playback.loop);
-  ImGui::SameLine();
-  ImGui::Checkbox("bind pose", &playback.bind_pose);
-  ImGui::SetNextItemWidth(-60.0f);
-  ImGui::SliderFloat("speed", &playback.speed, 0.0f, 4.0f, "%.2fx");
-  timeline(playback);
+  transport(playback);
   ImGui::Text("%.3f / %.3f s, %zu keys", playback.time(), playback.end(), playback.key_times().size());
 }
 
@@ -148,11 +153,28 @@ void joint_section(ViewState& state, const Model& model, const anim::Pose& pose)
     ImGui::TextUnformatted("world: not decomposable (singular matrix)");
 }
 
-void stats_section(ViewState& state, const Model& model, Actions& actions) {
+void demo_section(const DemoInfo& demo, Playback& playback) {
+  ImGui::Text("demo '%s'", demo.name);
+  ImGui::TextWrapped("%s", demo.summary);
+  for (const std::string& line : *demo.legend) {
+    ImGui::Bullet();
+    ImGui::TextWrapped("%s", line.c_str());
+  }
+  if (demo.duration > 0.0f)
+    transport(playback);
+  else
+    ImGui::TextUnformatted("(a still picture)");
+}
+
+void stats_section(ViewState& state, const Model& model, Actions& actions, bool demo) {
   const Stats& s = state.stats;
-  ImGui::Text("evaluate %.1f us   frame %.2f ms   %.0f FPS", s.evaluate_us, s.frame_ms, s.fps);
-  ImGui::Text("%zu vertices  %zu triangles  %zu joints", model.vertex_count, model.triangle_count,
-              model.joint_count);
+  if (demo)
+    ImGui::Text("frame %.2f ms   %.0f FPS", s.frame_ms, s.fps);
+  else
+    ImGui::Text("evaluate %.1f us   frame %.2f ms   %.0f FPS", s.evaluate_us, s.frame_ms, s.fps);
+  if (!demo)
+    ImGui::Text("%zu vertices  %zu triangles  %zu joints", model.vertex_count, model.triangle_count,
+                model.joint_count);
   ImGui::Text("%dx%d  %s", s.width, s.height, s.backend.c_str());
   ImGui::TextWrapped("%s", s.gl_renderer.c_str());
   if (ImGui::Checkbox("vsync", &state.vsync)) actions.set_vsync = true;
@@ -166,7 +188,7 @@ void stats_section(ViewState& state, const Model& model, Actions& actions) {
 }  // namespace
 
 void draw_panel(ViewState& state, const Model& model, Playback& playback, const anim::Pose& pose,
-                Actions& actions) {
+                Actions& actions, const DemoInfo* demo) {
   const ImVec2 display = ImGui::GetIO().DisplaySize;
   ImGui::SetNextWindowPos(ImVec2(display.x - kPanelWidth, 0.0f), ImGuiCond_Always);
   ImGui::SetNextWindowSize(ImVec2(kPanelWidth, display.y), ImGuiCond_Always);
@@ -176,13 +198,16 @@ void draw_panel(ViewState& state, const Model& model, Playback& playback, const 
     return;
   }
   if (ImGui::CollapsingHeader("File", ImGuiTreeNodeFlags_DefaultOpen)) file_section(state, model, actions);
-  if (model.asset) {
+  if (demo) {
+    if (ImGui::CollapsingHeader("Demo", ImGuiTreeNodeFlags_DefaultOpen)) demo_section(*demo, playback);
+  } else if (model.asset) {
     if (ImGui::CollapsingHeader("Animation", ImGuiTreeNodeFlags_DefaultOpen))
       animation_section(model, playback, actions);
     if (ImGui::CollapsingHeader("Display", ImGuiTreeNodeFlags_DefaultOpen)) display_section(state);
     if (ImGui::CollapsingHeader("Joint", ImGuiTreeNodeFlags_DefaultOpen)) joint_section(state, model, pose);
   }
-  if (ImGui::CollapsingHeader("Stats", ImGuiTreeNodeFlags_DefaultOpen)) stats_section(state, model, actions);
+  if (ImGui::CollapsingHeader("Stats", ImGuiTreeNodeFlags_DefaultOpen))
+    stats_section(state, model, actions, demo != nullptr);
   ImGui::End();
 }
 

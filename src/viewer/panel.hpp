@@ -13,9 +13,9 @@ namespace glskin::viewer {
 // takes the rest of the window, so the panel never hides the model.
 constexpr float kPanelWidth = 340.0f;
 
-// `model` may be empty (nothing loaded yet).
+// `model` may be empty (nothing loaded yet); `demo` is null unless a lecture demo is on show.
 void draw_panel(ViewState& state, const Model& model, Playback& playback, const anim::Pose& pose,
-                Actions& actions);
+                Actions& actions, const DemoInfo* demo);
 
 // The list of keys and mouse controls, centred on the window.
 void draw_help(ViewState& state);

@@ -23,8 +23,16 @@ void Playback::select(const scene::Asset& asset, int index) {
   key_times_.erase(std::unique(key_times_.begin(), key_times_.end()), key_times_.end());
 }
 
+void Playback::set_range(float start, float end) {
+  key_times_.clear();
+  animation_ = -1;
+  start_ = start;
+  end_ = end > start ? end : start;
+  time_ = start_;
+}
+
 void Playback::advance(float seconds) {
-  if (!playing || animation_ < 0) return;
+  if (!playing || !(end_ > start_)) return;
   time_ += seconds * speed;
   wrap();
 }

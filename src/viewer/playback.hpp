@@ -15,6 +15,9 @@ class Playback {
   // (sorted, unique) for the timeline ticks; allocates, so it is not part of the per-frame path.
   void select(const scene::Asset& asset, int index);
 
+  // Plays a span of time with no clip behind it (a lecture demo): no key ticks, animation -1.
+  void set_range(float start, float end);
+
   // Advances by `seconds` of wall time × speed when playing; loops or stops at the ends.
   void advance(float seconds);
   void step(int frames);  // pauses and moves by frames / kStepFps, wrapping when looping

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 namespace glskin::viewer {
 
@@ -34,6 +35,14 @@ struct ViewState {
   std::string path_field;  // the panel's file path text
   std::string error;       // the last load error, shown until the next successful load
   std::string message;     // the last screenshot path and the like
+};
+
+// A lecture demo on show instead of a model (the panel's view of viewer::DemoView).
+struct DemoInfo {
+  const char* name;
+  const char* summary;
+  const std::vector<std::string>* legend;
+  float duration;  // 0 = a still picture
 };
 
 // Requests from the panel or the keys that the app loop carries out (they need the GL context, the

@@ -5,6 +5,7 @@
 #include "gpu/gl_api.hpp"
 #include "gpu/renderer.hpp"
 #include "image/png_io.hpp"
+#include "viewer/demo_view.hpp"
 #include "viewer/glfw_window.hpp"
 #include "viewer/model_state.hpp"
 #include "viewer/normals_overlay.hpp"
@@ -82,6 +83,8 @@ class App {
   std::unique_ptr<gpu::DebugLines> skeleton_lines_;  // drawn on top of everything
   std::unique_ptr<gpu::DebugLines> normal_lines_;    // depth-tested against the mesh
   NormalsOverlay normals_;
+  std::unique_ptr<DemoView> demo_;
+  bool demo_active_ = false;  // a lecture demo is on show (until a model is opened)
   bool imgui_ready_ = false;
 
   Model model_;
@@ -119,6 +122,7 @@ App::~App() {
     ImGui::DestroyContext();
   }
   // GL objects go before the context does.
+  demo_.reset();
   normal_lines_.reset();
   skeleton_lines_.reset();
   renderer_.reset();
@@ -163,6 +167,7 @@ int App::open() {
   renderer_ = std::make_unique<gpu::Renderer>(gl_);
   skeleton_lines_ = std::make_unique<gpu::DebugLines>(gl_);
   normal_lines_ = std::make_unique<gpu::DebugLines>(gl_);
+  demo_ = std::make_unique<DemoView>(gl_, *renderer_);
 
   GLFWwindow* w = window_->handle();
   glfwSetWindowUserPointer(w, this);
@@ -209,6 +214,7 @@ bool App::load(const std::string& path, const std::string& animation_text) {
     return false;
   }
   model_ = std::move(next);
+  demo_active_ = false;
   state_.error.clear();
   state_.path_field = path;
   state_.selected_joint = -1;
@@ -389,7 +395,9 @@ void App::draw_frame() {
   const float aspect = static_cast<float>(view_width_) / height_;
   gpu::Framebuffer& fb = renderer_->framebuffer();
 
-  if (model_.asset) {
+  if (demo_active_) {
+    if (std::string e = demo_->render(playback_.time(), view_width_, height_); !e.empty()) state_.error = e;
+  } else if (model_.asset) {
     using Clock = std::chrono::steady_clock;
     const auto t0 = Clock::now();
     pose_ = &model_.evaluator->evaluate(playback_.evaluated_animation(), playback_.time());
@@ -439,6 +447,18 @@ void App::draw_frame() {
 
 int App::run() {
   if (int rc = open(); rc != 0) return rc;
+  if (!options_.demo.empty()) {
+    if (std::string e = demo_->select(options_.demo); !e.empty()) {
+      std::fprintf(stderr, "glskin view: %s\n", e.c_str());
+      return 2;
+    }
+    demo_active_ = true;
+    playback_.set_range(0.0f, demo_->duration());
+    playback_.loop = demo_->loops();
+    playback_.set_time(demo_->default_time());
+    playback_.playing = demo_->duration() > 0.0f;
+    glfwSetWindowTitle(window_->handle(), (std::string("glskin view: demo ") + demo_->name()).c_str());
+  }
   if (!options_.model.empty() && !load(options_.model, options_.animation) && !model_.asset &&
       state_.error.find("--animation") != std::string::npos) {
     // A bad --animation is bad usage, not a bad file.
@@ -489,11 +509,13 @@ int App::run() {
     draw_frame();
 
     if (!options_.no_ui) {
+      const DemoInfo demo_info{demo_->name(), demo_->summary(), &demo_->legend(), demo_->duration()};
       ImGui_ImplOpenGL3_NewFrame();
       ImGui_ImplGlfw_NewFrame();
       ImGui::NewFrame();
       if (state_.show_panel)
-        draw_panel(state_, model_, playback_, pose_ ? *pose_ : empty_pose_, actions_);
+        draw_panel(state_, model_, playback_, pose_ ? *pose_ : empty_pose_, actions_,
+                   demo_active_ ? &demo_info : nullptr);
       else if (!state_.error.empty())
         ImGui::SetTooltip("%s", state_.error.c_str());
       if (state_.show_help) draw_help(state_);

@@ -10,6 +10,7 @@ namespace glskin::viewer {
 struct ViewerOptions {
   std::string model;      // "" = start empty (drop a file or type a path)
   std::string animation;  // "" = the first one, "none", an index or a name
+  std::string demo;       // a lecture demo to show instead of a model (`glskin demo --list`)
   std::string joint;      // a joint to pick at the start: its node name or node index
   int width = 1280, height = 800;
   uint32_t background = 0x30343c;

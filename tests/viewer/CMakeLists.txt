@@ -35,6 +35,10 @@ viewer_test(matches_render_background match ${GLSKIN_BIN} ${VIEWER_OUT} ${TENTAC
 viewer_test(resize_to_odd_size resize ${GLSKIN_BIN} ${VIEWER_OUT} ${TENTACLE} 256x256 317x199 0.7)
 viewer_test(bad_model_keeps_running bad_model ${GLSKIN_BIN} ${VIEWER_OUT} ${TENTACLE} ${BAD_MODEL})
 viewer_test(panel_screenshot panel ${GLSKIN_BIN} ${VIEWER_OUT} ${TENTACLE} 900x640 0.7 ${VIEWER_OUT}/panel.png)
+if(TARGET glskin_demo)
+  viewer_test(demo_matches_glskin_demo_rotation demo ${GLSKIN_BIN} ${VIEWER_OUT} rotation 400x300 1.3)
+  viewer_test(demo_matches_glskin_demo_curves demo ${GLSKIN_BIN} ${VIEWER_OUT} curves 333x211 -)
+endif()
 # Without xvfb-run: the case itself removes DISPLAY.
 add_test(NAME viewer_no_display_exits_2 COMMAND ${VIEWER_TEST} no_display ${GLSKIN_BIN} ${VIEWER_OUT} ${TENTACLE})
 set_tests_properties(viewer_no_display_exits_2 PROPERTIES LABELS viewer)

@@ -7,6 +7,7 @@
 #   resize MODEL SIZE NEW_SIZE TIME               resized after the first frame: == render at NEW_SIZE
 #   bad_model GOOD BAD                            a bad file (first or dropped later) keeps the viewer alive
 #   no_display MODEL                              exit 2, one line that suggests 'glskin render'
+#   demo NAME SIZE TIME|-                         view --demo --no-ui screenshot == glskin demo
 #   panel MODEL SIZE TIME PNG                     a screenshot with the panel (looked at by a person)
 set -u
 case_name="$1" glskin="$2" out="$3"
@@ -71,6 +72,18 @@ case "$case_name" in
     [ "$(grep -c '' <<<"$err")" -eq 1 ] || fail "no display: expected one line: $err"
     grep -qF "glskin render" <<<"$err" || fail "no display: message does not suggest glskin render: $err"
     echo "ok: $err"
+    ;;
+  demo)
+    demo="$1" size="$2" time="$3"
+    name="demo_${demo}_${size}_${time}"
+    time_args=(--time "$time")
+    [ "$time" = "-" ] && time_args=()  # a still demo takes no --time
+    "$glskin" demo "$demo" --size "$size" "${time_args[@]}" --output "$out/${name}_demo.png" --overwrite --quiet ||
+      fail "demo failed"
+    rm -f "$out/${name}_view.png"
+    "$glskin" view --demo "$demo" --size "$size" "${time_args[@]}" --no-ui --exit-after-frames 3 \
+      --screenshot "$out/${name}_view.png" --quiet || fail "view exited $?"
+    compare_pair "$out/${name}_demo.png" "$out/${name}_view.png" "$out/${name}_diff.png"
     ;;
   panel)
     model="$1" size="$2" time="$3" png="$4"
