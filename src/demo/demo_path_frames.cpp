@@ -10,6 +10,7 @@
 #include "demo/layout.hpp"
 #include "demo/palette.hpp"
 
+#include <glm/gtc/constants.hpp>
 #include <glm/gtc/matrix_transform.hpp>
 
 #include <cmath>
@@ -25,7 +26,8 @@ constexpr int kFrameMarks = 12;  // T/N/B axes at this many equally spaced place
 constexpr float kRibbonHalfWidth = 0.17f;
 constexpr float kAxisLength = 0.42f;
 constexpr float kPlaneScale = 0.9f;
-const glm::vec2 kCell(6.4f, 6.0f);
+const glm::vec2 kCell(6.4f, 5.9f);
+constexpr float kGraphHeight = 1.3f;
 const glm::vec3 kRibbonFront = rgb(0xf2c14e);  // the binormal side, warm
 const glm::vec3 kRibbonBack = rgb(0x5b6f9e);   // the other side, cool
 
@@ -76,6 +78,53 @@ void add_flight(DemoScene& scene, const anim::path::PathAnimation& flight, const
   add_axes(scene, world, now, 1.4f * kAxisLength, 0.026f);
 }
 
+// A strip under both knots: the Frenet normal's angle about T measured from the RMF normal, over the
+// lap. RMF is the zero line (it does not turn about T); the Frenet graph climbs in steep steps where its
+// frame spins (the ribbon's yellow flashes). Returns the total turn in degrees for the legend.
+float add_twist_graph(DemoScene& scene, const anim::path::PathAnimation& frenet,
+                      const anim::path::PathAnimation& rmf, const glm::vec2& min, const glm::vec2& max,
+                      float time) {
+  scene.add_panel(min, max, -4.0f, colors::kPanel);
+  constexpr int kSteps = 480;
+  std::vector<float> twist;
+  float unwrapped = 0.0f, previous = 0.0f;
+  for (int i = 0; i <= kSteps; ++i) {
+    const float t = kDuration * static_cast<float>(i) / kSteps;
+    const anim::path::Frame f = frenet.frame_at(t), r = rmf.frame_at(t);
+    const float angle =
+        std::atan2(glm::dot(glm::cross(r.normal, f.normal), r.tangent), glm::dot(r.normal, f.normal));
+    // Unwrapped: steps of more than half a turn between samples are the atan2 branch cut, not the frame.
+    float step = angle - previous;
+    if (i == 0) step = angle;
+    step -= glm::two_pi<float>() * std::round(step / glm::two_pi<float>());
+    unwrapped += step;
+    previous = angle;
+    twist.push_back(unwrapped);
+  }
+  float lowest = 0.0f, highest = 0.0f;
+  for (float a : twist) {
+    lowest = std::min(lowest, a);
+    highest = std::max(highest, a);
+  }
+  const float span = std::max(highest - lowest, 1e-3f);
+  const glm::vec2 inner_min = min + glm::vec2(0.25f, 0.15f), inner_max = max - glm::vec2(0.25f, 0.15f);
+  const auto to_plot = [&](float x01, float angle) {
+    return glm::vec3(inner_min.x + (inner_max.x - inner_min.x) * x01,
+                     inner_min.y + (inner_max.y - inner_min.y) * (angle - lowest) / span, 0.0f);
+  };
+  const glm::vec3 zero[2] = {to_plot(0.0f, 0.0f), to_plot(1.0f, 0.0f)};
+  add_polyline(scene, zero, 0.03f, kRibbonBack);  // RMF: no turn relative to itself
+  std::vector<glm::vec3> graph;
+  for (int i = 0; i <= kSteps; ++i)
+    graph.push_back(to_plot(static_cast<float>(i) / kSteps, twist[static_cast<size_t>(i)]) +
+                    glm::vec3(0, 0, 0.02f));
+  add_polyline(scene, graph, 0.04f, kRibbonFront);
+  const float x_now = std::fmod(std::fmod(time, kDuration) + kDuration, kDuration) / kDuration;
+  scene.add(sphere(to_plot(x_now, 0.0f) + glm::vec3(0, 0, 0.05f), 0.08f, 12, 8), {colors::kObject});
+  scene.add_line(to_plot(x_now, lowest), to_plot(x_now, highest), rgb(0x6d788c));
+  return glm::degrees(twist.back());
+}
+
 }  // namespace
 
 void build_path_frames(float time, float aspect, DemoScene& scene) {
@@ -94,7 +143,10 @@ void build_path_frames(float time, float aspect, DemoScene& scene) {
   add_flight(scene, frenet, glm::translate(glm::mat4(1.0f), glm::vec3(left, 0.0f)) * view_tilt, time);
   add_flight(scene, rmf, glm::translate(glm::mat4(1.0f), glm::vec3(right, 0.0f)) * view_tilt, time);
 
-  scene.camera = camera_for_rect({0.0f, -kCell.y}, {2.0f * kCell.x, 0.0f}, aspect, 0.01f);
+  const float total_turn = add_twist_graph(scene, frenet, rmf, {0.08f, -kCell.y - kGraphHeight},
+                                           {2.0f * kCell.x - 0.08f, -kCell.y - 0.08f}, time);
+
+  scene.camera = camera_for_rect({0.0f, -kCell.y - kGraphHeight}, {2.0f * kCell.x, 0.0f}, aspect, 0.01f);
   char line[160];
   std::snprintf(line, sizeof line, "a (2,3) torus knot, one lap in %.0f s at constant speed; t = %.2f s",
                 kDuration, time);
@@ -105,6 +157,11 @@ void build_path_frames(float time, float aspect, DemoScene& scene) {
   scene.add_legend(
       "arrows: T red, N green, B blue; ribbon spanned by N, yellow face towards B, blue face away");
   scene.add_legend("white: the paper plane now (nose +Z along T, wings +X along N, fin +Y along B)");
+  std::snprintf(line, sizeof line,
+                "bottom: Frenet N's angle about T from the RMF N over the lap (yellow; blue = 0, the RMF), "
+                "%.0f deg in all; white dot: now",
+                total_turn);
+  scene.add_legend(line);
 }
 
 }  // namespace glskin::demo
