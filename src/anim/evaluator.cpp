@@ -4,6 +4,8 @@
 #include "anim/sample.hpp"
 
 #include <algorithm>
+#include <cstddef>
+#include <cstring>
 
 namespace glskin::anim {
 
@@ -82,10 +84,32 @@ Evaluator::Evaluator(const scene::Asset& asset) : asset_(asset) {
     pose_.palettes[s].assign(joints.size(), glm::mat4(1.0f));
   }
 
+  skin_begin_.push_back(0);
+  for (const scene::Skin& skin : asset.skins) {
+    for (size_t j = 0; j < skin.joints.size(); ++j)
+      inverse_bind_.push_back(j < skin.inverse_bind_matrices.size() ? skin.inverse_bind_matrices[j]
+                                                                    : glm::mat4(1.0f));
+    skin_begin_.push_back(static_cast<int>(inverse_bind_.size()));
+  }
+
+  // glm::quat holds (x, y, z, w) in memory, as glTF's keys: rotations are written in place.
+  static_assert(offsetof(glm::quat, x) == 0 && offsetof(glm::quat, w) == 3 * sizeof(float));
+  const auto float_offset = [](int node, scene::TargetPath path) {
+    const size_t member = path == scene::TargetPath::Translation ? offsetof(scene::Transform, translation)
+                          : path == scene::TargetPath::Rotation  ? offsetof(scene::Transform, rotation)
+                                                                 : offsetof(scene::Transform, scale);
+    return static_cast<int>((static_cast<size_t>(node) * sizeof(scene::Transform) + member) / sizeof(float));
+  };
+  static_assert(sizeof(scene::Transform) % sizeof(float) == 0);
+
   size_t scratch = 4;
-  channel_begin_.reserve(asset.animations.size() + 1);
+  animated_begin_.push_back(0);
   for (const scene::Animation& animation : asset.animations) {
-    channel_begin_.push_back(static_cast<int>(channels_.size()));
+    AnimationChannels ranges{};
+    ranges.generic.begin = static_cast<int>(channels_.size());
+    ranges.vec3.begin = static_cast<int>(vec3_channels_.size());
+    ranges.rotation.begin = static_cast<int>(rotation_channels_.size());
+    ranges.constant.begin = static_cast<int>(constant_channels_.size());
     for (const scene::Channel& ch : animation.channels) {
       if (ch.node < 0 || ch.node >= node_count) continue;
       if (ch.sampler < 0 || ch.sampler >= static_cast<int>(animation.samplers.size())) continue;
@@ -93,6 +117,27 @@ Evaluator::Evaluator(const scene::Asset& asset) : asset_(asset) {
       if (!sampler_ok(s)) continue;
       const int expected = expected_components(ch.path);
       if (expected > 0 && s.components != expected) continue;
+      if (ch.path != scene::TargetPath::Weights) animated_nodes_.push_back(ch.node);
+      const int keys = static_cast<int>(s.times.size());
+      const bool linear = s.interpolation == scene::Interpolation::Linear;
+      if (ch.path != scene::TargetPath::Weights && s.interpolation != scene::Interpolation::CubicSpline) {
+        // Constant: every key's value equals the first (STEP or LINEAR give that value at any time).
+        const size_t width = static_cast<size_t>(s.components);
+        bool constant = true;
+        for (size_t k = 1; k < static_cast<size_t>(keys) && constant; ++k)
+          constant = std::memcmp(&s.values[k * width], &s.values[0], width * sizeof(float)) == 0;
+        if (constant) {
+          ConstantChannel c{{0, 0, 0, 0}, s.components, float_offset(ch.node, ch.path)};
+          std::copy(s.values.begin(), s.values.begin() + static_cast<std::ptrdiff_t>(width), c.value);
+          constant_channels_.push_back(c);
+          continue;
+        }
+      }
+      if (linear && keys >= 2 && ch.path != scene::TargetPath::Weights) {
+        const LinearChannel c{s.times.data(), s.values.data(), keys - 1, 0, float_offset(ch.node, ch.path)};
+        (ch.path == scene::TargetPath::Rotation ? rotation_channels_ : vec3_channels_).push_back(c);
+        continue;
+      }
       Channel c{&s, ch.node, s.components, ch.path, 0};
       if (ch.path == scene::TargetPath::Weights) {
         c.width = std::min(c.width, static_cast<int>(pose_.morph_weights[ch.node].size()));
@@ -101,8 +146,13 @@ Evaluator::Evaluator(const scene::Asset& asset) : asset_(asset) {
       scratch = std::max(scratch, static_cast<size_t>(s.components));
       channels_.push_back(c);
     }
+    ranges.generic.end = static_cast<int>(channels_.size());
+    ranges.vec3.end = static_cast<int>(vec3_channels_.size());
+    ranges.rotation.end = static_cast<int>(rotation_channels_.size());
+    ranges.constant.end = static_cast<int>(constant_channels_.size());
+    animation_channels_.push_back(ranges);
+    animated_begin_.push_back(static_cast<int>(animated_nodes_.size()));
   }
-  channel_begin_.push_back(static_cast<int>(channels_.size()));
   scratch_.resize(scratch);
 
   select(-1);
@@ -116,8 +166,8 @@ void Evaluator::select(int animation) {
     std::copy(rest_weights_[n].begin(), rest_weights_[n].end(), pose_.morph_weights[n].begin());
   for (size_t n = 0; n < use_matrix_.size(); ++n) use_matrix_[n] = asset_.nodes[n].has_matrix ? 1 : 0;
   if (animation >= 0)
-    for (int i = channel_begin_[animation]; i < channel_begin_[animation + 1]; ++i)
-      if (channels_[i].path != scene::TargetPath::Weights) use_matrix_[channels_[i].node] = 0;
+    for (int i = animated_begin_[animation]; i < animated_begin_[animation + 1]; ++i)
+      use_matrix_[animated_nodes_[i]] = 0;
   current_ = animation;
 }
 
@@ -130,27 +180,151 @@ void Evaluator::sample_local(int animation, float time) {
   if (animation < 0 || animation >= static_cast<int>(asset_.animations.size())) animation = -1;
   if (animation != current_) select(animation);
 
-  if (animation >= 0) {
-    float* scratch = scratch_.data();
-    for (int i = channel_begin_[animation]; i < channel_begin_[animation + 1]; ++i) {
-      Channel& c = channels_[i];
-      switch (c.path) {
-        case scene::TargetPath::Translation:
-          sample(*c.sampler, time, false, &pose_.local[c.node].translation.x, c.cursor);
-          break;
-        case scene::TargetPath::Scale:
-          sample(*c.sampler, time, false, &pose_.local[c.node].scale.x, c.cursor);
-          break;
-        case scene::TargetPath::Rotation:
-          sample(*c.sampler, time, true, scratch, c.cursor);
-          // glTF stores (x, y, z, w); glm::quat constructs as (w, x, y, z).
-          pose_.local[c.node].rotation = glm::quat(scratch[3], scratch[0], scratch[1], scratch[2]);
-          break;
-        case scene::TargetPath::Weights:
-          sample(*c.sampler, time, false, scratch, c.cursor);
-          std::copy(scratch, scratch + c.width, pose_.morph_weights[c.node].begin());
-          break;
+  if (animation < 0) return;
+  const AnimationChannels& ranges = animation_channels_[animation];
+  float* local = reinterpret_cast<float*>(pose_.local.data());
+
+  for (int i = ranges.constant.begin; i < ranges.constant.end; ++i) {
+    const ConstantChannel& c = constant_channels_[i];
+    for (int k = 0; k < c.width; ++k) local[c.out + k] = c.value[k];
+  }
+  // LINEAR, the sampler's rules (sample.hpp): clamp outside the keys, a NaN time reads as the first.
+  // Returns the key interval k and the fraction u, or -1 with `key` the clamped key's index.
+  const auto locate = [time](LinearChannel& c, float& u, int& key) {
+    if (!(time > c.times[0])) {
+      c.cursor = 0;
+      key = 0;
+      return -1;
+    }
+    if (time >= c.times[c.last]) {
+      c.cursor = c.last - 1;
+      key = c.last;
+      return -1;
+    }
+    int k = c.cursor;  // forward playback: the same interval or the next one, without a call
+    if (!(c.times[k] <= time)) {
+      k = find_key(c.times, c.last + 1, time, c.cursor);
+    } else if (!(time < c.times[k + 1])) {
+      if (time < c.times[k + 2]) {  // k + 2 ≤ last, since time < times[last]
+        c.cursor = ++k;
+      } else {
+        k = find_key(c.times, c.last + 1, time, c.cursor);
       }
+    }
+    u = (time - c.times[k]) / (c.times[k + 1] - c.times[k]);
+    return k;
+  };
+
+  for (int i = ranges.vec3.begin; i < ranges.vec3.end; ++i) {
+    LinearChannel& c = vec3_channels_[i];
+    float* out = local + c.out;
+    float u = 0.0f;
+    int key = 0;
+    const int k = locate(c, u, key);
+    if (k < 0) {
+      for (int j = 0; j < 3; ++j) out[j] = c.values[3 * key + j];
+      continue;
+    }
+    const float* v = c.values + 3 * k;
+    for (int j = 0; j < 3; ++j) out[j] = v[j] + u * (v[j + 3] - v[j]);
+  }
+
+  int i = ranges.rotation.begin;
+#if defined(__SSE2__)
+  // Four rotation channels at a time, structure of arrays: interpolate_rotation's close-key formula
+  // lane by lane with the same operations in the same order, so the results equal the scalar path bit
+  // for bit (tests/anim test_evaluator SimdRotationsEqualTheScalarSampler). Clamped lanes and far keys
+  // are redone by the scalar code.
+  for (; i + 4 <= ranges.rotation.end; i += 4) {
+    const float* a[4];
+    float u[4] = {0, 0, 0, 0};
+    int k[4], key[4];
+    for (int l = 0; l < 4; ++l) {
+      k[l] = locate(rotation_channels_[i + l], u[l], key[l]);
+      a[l] = rotation_channels_[i + l].values + 4 * (k[l] < 0 ? key[l] : k[l]);
+    }
+    __m128 ax = _mm_loadu_ps(a[0]), ay = _mm_loadu_ps(a[1]), az = _mm_loadu_ps(a[2]), aw = _mm_loadu_ps(a[3]);
+    _MM_TRANSPOSE4_PS(ax, ay, az, aw);
+    // b = the next key; a clamped lane reads its own key twice (its result is replaced below).
+    __m128 bx = _mm_loadu_ps(a[0] + (k[0] < 0 ? 0 : 4)), by = _mm_loadu_ps(a[1] + (k[1] < 0 ? 0 : 4)),
+           bz = _mm_loadu_ps(a[2] + (k[2] < 0 ? 0 : 4)), bw = _mm_loadu_ps(a[3] + (k[3] < 0 ? 0 : 4));
+    _MM_TRANSPOSE4_PS(bx, by, bz, bw);
+    const __m128 uu = _mm_loadu_ps(u);
+    __m128 d = _mm_add_ps(_mm_add_ps(_mm_add_ps(_mm_mul_ps(ax, bx), _mm_mul_ps(ay, by)), _mm_mul_ps(az, bz)),
+                          _mm_mul_ps(aw, bw));
+    const __m128 sign = _mm_and_ps(_mm_cmplt_ps(d, _mm_setzero_ps()), _mm_set1_ps(-0.0f));
+    d = _mm_xor_ps(d, sign);  // d × ±1
+    const int close = _mm_movemask_ps(_mm_cmpge_ps(d, _mm_set1_ps(kCloseKeysDot)));
+    const __m128 A = _mm_add_ps(
+        _mm_set1_ps(1.0904f),
+        _mm_mul_ps(d, _mm_add_ps(_mm_set1_ps(-3.2452f),
+                                 _mm_mul_ps(d, _mm_sub_ps(_mm_set1_ps(3.55645f),
+                                                          _mm_mul_ps(d, _mm_set1_ps(1.43519f)))))));
+    const __m128 B =
+        _mm_add_ps(_mm_set1_ps(0.848013f),
+                   _mm_mul_ps(d, _mm_add_ps(_mm_set1_ps(-1.06021f), _mm_mul_ps(d, _mm_set1_ps(0.215638f)))));
+    const __m128 h = _mm_sub_ps(uu, _mm_set1_ps(0.5f));
+    const __m128 kk = _mm_add_ps(_mm_mul_ps(_mm_mul_ps(A, h), h), B);
+    const __m128 v =
+        _mm_add_ps(uu, _mm_mul_ps(_mm_mul_ps(_mm_mul_ps(uu, h), _mm_sub_ps(uu, _mm_set1_ps(1.0f))), kk));
+    const __m128 wa = _mm_sub_ps(_mm_set1_ps(1.0f), v);
+    const __m128 wb = _mm_xor_ps(v, sign);
+    __m128 qx = _mm_add_ps(_mm_mul_ps(wa, ax), _mm_mul_ps(wb, bx));
+    __m128 qy = _mm_add_ps(_mm_mul_ps(wa, ay), _mm_mul_ps(wb, by));
+    __m128 qz = _mm_add_ps(_mm_mul_ps(wa, az), _mm_mul_ps(wb, bz));
+    __m128 qw = _mm_add_ps(_mm_mul_ps(wa, aw), _mm_mul_ps(wb, bw));
+    const __m128 n =
+        _mm_add_ps(_mm_add_ps(_mm_add_ps(_mm_mul_ps(qx, qx), _mm_mul_ps(qy, qy)), _mm_mul_ps(qz, qz)),
+                   _mm_mul_ps(qw, qw));
+    const __m128 inv = _mm_div_ps(_mm_set1_ps(1.0f), _mm_sqrt_ps(n));
+    qx = _mm_mul_ps(qx, inv);
+    qy = _mm_mul_ps(qy, inv);
+    qz = _mm_mul_ps(qz, inv);
+    qw = _mm_mul_ps(qw, inv);
+    _MM_TRANSPOSE4_PS(qx, qy, qz, qw);
+    const __m128 lanes[4] = {qx, qy, qz, qw};
+    for (int l = 0; l < 4; ++l) {
+      float* out = local + rotation_channels_[i + l].out;
+      if (k[l] < 0) {
+        for (int j = 0; j < 4; ++j) out[j] = a[l][j];
+      } else if (close & (1 << l)) {
+        _mm_storeu_ps(out, lanes[l]);
+      } else {
+        interpolate_rotation(a[l], a[l] + 4, u[l], out);
+      }
+    }
+  }
+#endif
+  for (; i < ranges.rotation.end; ++i) {
+    LinearChannel& c = rotation_channels_[i];
+    float* out = local + c.out;
+    float u = 0.0f;
+    int key = 0;
+    const int k = locate(c, u, key);
+    if (k < 0) {
+      for (int j = 0; j < 4; ++j) out[j] = c.values[4 * key + j];
+      continue;
+    }
+    interpolate_rotation(c.values + 4 * k, c.values + 4 * k + 4, u, out);
+  }
+
+  float* scratch = scratch_.data();
+  for (int i = ranges.generic.begin; i < ranges.generic.end; ++i) {
+    Channel& c = channels_[i];
+    switch (c.path) {
+      case scene::TargetPath::Translation:
+        sample(*c.sampler, time, false, &pose_.local[c.node].translation.x, c.cursor);
+        break;
+      case scene::TargetPath::Scale:
+        sample(*c.sampler, time, false, &pose_.local[c.node].scale.x, c.cursor);
+        break;
+      case scene::TargetPath::Rotation:
+        sample(*c.sampler, time, true, &pose_.local[c.node].rotation.x, c.cursor);
+        break;
+      case scene::TargetPath::Weights:
+        sample(*c.sampler, time, false, scratch, c.cursor);
+        std::copy(scratch, scratch + c.width, pose_.morph_weights[c.node].begin());
+        break;
     }
   }
 }
@@ -162,22 +336,36 @@ const Pose& Evaluator::finish_from(const std::vector<scene::Transform>& local) {
 }
 
 const Pose& Evaluator::finish() {
-  for (int n : order_) {
-    const glm::mat4 local = use_matrix_[n] ? asset_.nodes[n].matrix : compose_trs(pose_.local[n]);
-    const int p = parent_[n];
-    pose_.world[n] = p >= 0 ? affine_mul(pose_.world[p], local) : local;
-  }
+  update_world();
+  update_palettes();
+  return pose_;
+}
 
-  for (size_t s = 0; s < skin_joints_.size(); ++s) {
-    const std::vector<int>& joints = skin_joints_[s];
-    const std::vector<glm::mat4>& inverse_bind = asset_.skins[s].inverse_bind_matrices;
-    std::vector<glm::mat4>& palette = pose_.palettes[s];
-    for (size_t j = 0; j < joints.size(); ++j) {
-      const glm::mat4 world = joints[j] >= 0 ? pose_.world[joints[j]] : glm::mat4(1.0f);
-      palette[j] = j < inverse_bind.size() ? affine_mul(world, inverse_bind[j]) : world;
+void Evaluator::update_world() {
+  glm::mat4* world = pose_.world.data();
+  const scene::Transform* local = pose_.local.data();
+  for (int n : order_) {
+    const int p = parent_[n];
+    if (use_matrix_[n]) {
+      world[n] = p >= 0 ? affine_mul(world[p], asset_.nodes[n].matrix) : asset_.nodes[n].matrix;
+    } else {
+      const glm::mat4 m = compose_trs(local[n]);
+      world[n] = p >= 0 ? affine_mul(world[p], m) : m;
     }
   }
-  return pose_;
+}
+
+void Evaluator::update_palettes() {
+  static const glm::mat4 kIdentity(1.0f);
+  const glm::mat4* world = pose_.world.data();
+  for (size_t s = 0; s < skin_joints_.size(); ++s) {
+    const int* joints = skin_joints_[s].data();
+    const glm::mat4* inverse_bind = inverse_bind_.data() + skin_begin_[s];
+    glm::mat4* palette = pose_.palettes[s].data();
+    const size_t count = skin_joints_[s].size();
+    for (size_t j = 0; j < count; ++j)
+      palette[j] = affine_mul(joints[j] >= 0 ? world[joints[j]] : kIdentity, inverse_bind[j]);
+  }
 }
 
 }  // namespace glskin::anim

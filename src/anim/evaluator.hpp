@@ -33,8 +33,10 @@ class Evaluator {
   // using its matrix in finish(), whatever its local TRS says. None of these allocate.
   void sample_local(int animation, float time);
   Pose& mutable_pose() { return pose_; }
-  // World matrices and palettes from pose().local.
+  // World matrices and palettes from pose().local: update_world() then update_palettes().
   const Pose& finish();
+  void update_world();     // pose().world from pose().local (finish's first half)
+  void update_palettes();  // pose().palettes from pose().world (its second half)
   // The same from another local pose: copies min(local.size(), node count) entries into
   // pose().local first (the rest keep their values), then finish().
   const Pose& finish_from(const std::vector<scene::Transform>& local);
@@ -48,6 +50,30 @@ class Evaluator {
     int cursor;
   };
 
+  // A LINEAR translation/scale (width 3) or rotation (width 4) channel with 2+ keys: the hot path,
+  // sampled inline without the generic sampler's dispatch. `out` is a float offset into pose_.local
+  // (an index, not a pointer, so copying the evaluator stays valid).
+  struct LinearChannel {
+    const float* times;
+    const float* values;
+    int last;    // key count − 1
+    int cursor;  // key interval of the last call, in [0, last − 1]
+    int out;
+  };
+  // A channel whose keys all hold one value (a static track, typically scale 1): written each call
+  // (an edit through mutable_pose() must not outlive the next sample_local) but never interpolated.
+  struct ConstantChannel {
+    float value[4];
+    int width;
+    int out;
+  };
+  struct Range {
+    int begin, end;
+  };
+  struct AnimationChannels {
+    Range generic, vec3, rotation, constant;
+  };
+
   void select(int animation);
 
   const scene::Asset& asset_;
@@ -58,10 +84,17 @@ class Evaluator {
   std::vector<int> parent_;  // -1 for roots (and for a parent not placed before its child)
   std::vector<uint8_t> use_matrix_;
   std::vector<std::vector<int>> skin_joints_;  // per skin: joint node, -1 when out of range
-  std::vector<Channel> channels_;              // every animation's valid channels, back to back
-  std::vector<int> channel_begin_;             // per animation, plus one past the end
-  std::vector<float> scratch_;                 // one sampled element (weights may be wide)
-  int current_ = -2;                           // the animation pose_.local was last reset for
+  std::vector<Channel> channels_;              // valid channels not on a fast path below, back to back
+  std::vector<LinearChannel> vec3_channels_;
+  std::vector<LinearChannel> rotation_channels_;
+  std::vector<ConstantChannel> constant_channels_;
+  std::vector<AnimationChannels> animation_channels_;  // per animation: its ranges in the four lists
+  std::vector<int> animated_nodes_;                    // per animation, back to back: nodes with TRS channels
+  std::vector<int> animated_begin_;                    // per animation, plus one past the end
+  std::vector<glm::mat4> inverse_bind_;  // per skin, per joint, back to back (identity if missing)
+  std::vector<int> skin_begin_;          // per skin, plus one past the end
+  std::vector<float> scratch_;           // one sampled element (weights may be wide)
+  int current_ = -2;                     // the animation pose_.local was last reset for
 };
 
 }  // namespace glskin::anim

@@ -18,27 +18,6 @@ void normalize4(float* q) {
     for (int i = 0; i < 4; ++i) q[i] /= n;
 }
 
-// glTF 2.0 Appendix C, "Spherical Linear Interpolation": shortest path (negate b when the dot is
-// negative), normalized lerp when the keys are nearly equal (sin θ0 → 0).
-void slerp(const float* a, const float* b, float u, float* out) {
-  float d = a[0] * b[0] + a[1] * b[1] + a[2] * b[2] + a[3] * b[3];
-  float sign = 1.0f;
-  if (d < 0.0f) {
-    d = -d;
-    sign = -1.0f;
-  }
-  if (d > 0.9995f) {
-    for (int i = 0; i < 4; ++i) out[i] = (1.0f - u) * a[i] + u * sign * b[i];
-    normalize4(out);
-    return;
-  }
-  const float theta0 = std::acos(d);
-  const float inv_sin = 1.0f / std::sin(theta0);
-  const float wa = std::sin((1.0f - u) * theta0) * inv_sin;
-  const float wb = std::sin(u * theta0) * inv_sin * sign;
-  for (int i = 0; i < 4; ++i) out[i] = wa * a[i] + wb * b[i];
-}
-
 }  // namespace
 
 int find_key(const float* times, int n, float t, int& cursor) {
@@ -95,7 +74,7 @@ void sample(const scene::Sampler& s, float t, bool is_rotation, float* out, int&
       return;
     case scene::Interpolation::Linear:
       if (is_rotation && c == 4) {
-        slerp(k0, k1, u, out);
+        interpolate_rotation(k0, k1, u, out);
       } else {
         for (int i = 0; i < c; ++i) out[i] = k0[i] + u * (k1[i] - k0[i]);
       }

@@ -4,7 +4,9 @@
 #include <gtest/gtest.h>
 #include <glm/gtc/quaternion.hpp>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <vector>
 
 namespace {
@@ -257,6 +259,51 @@ TEST(Cursor, ForwardPlaybackAndSeeksMatchFreshSampling) {
     sample(s, t, false, &with_cursor, cursor);
     EXPECT_EQ(with_cursor, at(s, t)[0]) << "t = " << t;
   }
+}
+
+}  // namespace
+
+namespace {
+
+// interpolate_rotation against slerp computed in double, over key pairs 0..180° apart about
+// several axes: the rotation between the two results stays within 5e-5 rad
+// where the corrected nlerp is used (keys ≤ 60° apart) and 1e-5 rad beyond (float slerp). Plain nlerp
+// would miss the first bound by 40× at 60°, so the correction is what is tested.
+TEST(Linear, RotationInterpolationAccuracy) {
+  double worst_close = 0.0, worst_far = 0.0;
+  for (int axis_i = 0; axis_i < 5; ++axis_i) {
+    const double ax = std::sin(1.0 + axis_i), ay = std::cos(2.0 * axis_i), az = 0.3 + axis_i;
+    const double an = std::sqrt(ax * ax + ay * ay + az * az);
+    for (double degrees = 0.5; degrees <= 179.5; degrees += 0.5) {
+      const double h0 = 0.3 * axis_i, h1 = h0 + degrees * kPi / 360.0;  // half angles
+      const float a[4] = {float(ax / an * std::sin(h0)), float(ay / an * std::sin(h0)),
+                          float(az / an * std::sin(h0)), float(std::cos(h0))};
+      const float b[4] = {float(ax / an * std::sin(h1)), float(ay / an * std::sin(h1)),
+                          float(az / an * std::sin(h1)), float(std::cos(h1))};
+      for (double u = 0.0; u <= 1.0; u += 0.05) {
+        float q[4];
+        glskin::anim::interpolate_rotation(a, b, static_cast<float>(u), q);
+        const double h = h0 + u * (h1 - h0);
+        const double want[4] = {ax / an * std::sin(h), ay / an * std::sin(h), az / an * std::sin(h),
+                                std::cos(h)};
+        // The rotation angle between q and want is 4 asin(|q − ±want| / 2) ≈ 2 |q − ±want| (acos of the
+        // dot product would drown in float rounding near 1).
+        double n = 0.0, minus = 0.0, plus = 0.0;
+        for (int i = 0; i < 4; ++i) n += double(q[i]) * q[i];
+        for (int i = 0; i < 4; ++i) {
+          minus += (q[i] / std::sqrt(n) - want[i]) * (q[i] / std::sqrt(n) - want[i]);
+          plus += (q[i] / std::sqrt(n) + want[i]) * (q[i] / std::sqrt(n) + want[i]);
+        }
+        const double err = 4.0 * std::asin(std::sqrt(std::min(minus, plus)) / 2.0);
+        (degrees <= 60.0 ? worst_close : worst_far) =
+            std::max(degrees <= 60.0 ? worst_close : worst_far, err);
+      }
+    }
+  }
+  std::printf("rotation interpolation error: %.3g rad (keys <= 60 deg apart), %.3g rad (farther)\n",
+              worst_close, worst_far);
+  EXPECT_LT(worst_close, 5e-5);
+  EXPECT_LT(worst_far, 1e-5);
 }
 
 }  // namespace

@@ -1,0 +1,18 @@
+# Benchmarks: programs that print figures (scripts/bench runs them and prints one table).
+#   bench_anim   Google Benchmark: ns per joint / per vertex of the evaluator phases and CPU skinning
+#   bench_count  a fixed number of frames of one phase, for callgrind's exact instruction counts
+#   bench_load   glTF load time per MB;  bench_render  headless frames per second (EGL, OSMesa)
+find_package(benchmark REQUIRED)
+
+add_executable(bench_anim bench_anim.cpp)
+target_link_libraries(bench_anim PRIVATE glskin_skin benchmark::benchmark)
+
+add_executable(bench_count bench_count.cpp)
+target_link_libraries(bench_count PRIVATE glskin_skin)
+
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/ik/CMakeLists.txt)
+  add_subdirectory(ik)
+endif()
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/blend/CMakeLists.txt)
+  add_subdirectory(blend)
+endif()
