@@ -23,6 +23,9 @@ constexpr float kCurveRadius = 0.022f;
 constexpr float kMarkerRadius = 0.085f;
 // Ease in over the first 30 %, cruise, ease out over the last 30 % of the time.
 constexpr float kEaseIn = 0.3f, kEaseOut = 0.7f;
+// The distance-time graphs right of the rows.
+constexpr float kGraphLeft = 8.85f;
+constexpr float kGraphSize = 1.2f;
 
 // Short key intervals on the left, long ones on the right.
 const std::vector<glm::vec3> kKeys = {
@@ -48,26 +51,45 @@ void build_speed(float, float aspect, DemoScene& scene) {
     for (glm::vec3& p : line) p += shift;
     add_polyline(scene, line, kCurveRadius, colors::kPolygon);
 
+    const auto parameter = [&](float t) {
+      if (row == 0) return curve.u_begin + t * (curve.u_end - curve.u_begin);  // raw parameter, u = t · u_end
+      if (row == 1) return table.parameter_at(t * table.length());             // u(s), s = t · L
+      return table.parameter_at_time(t, velocity);                             // u(V(t) · L)
+    };
     std::vector<glm::vec3> markers;
+    for (int i = 0; i < kMarkers; ++i)
+      markers.push_back(curve.position(parameter(static_cast<float>(i) / static_cast<float>(kMarkers - 1))) +
+                        shift);
+
+    // Beside the row: distance travelled s / L against time t, the same markers on it.
+    const glm::vec2 graph_min(kGraphLeft, shift.y - 0.5f * kGraphSize), graph_max = graph_min + kGraphSize;
+    add_panel(scene, 0.5f * (graph_min + graph_max),
+              glm::vec2(0.5f * kGraphSize + 0.15f, 0.5f * kRowHeight - 0.05f));
+    const auto to_graph = [&](float t, float s01) {
+      return glm::vec3(graph_min + (graph_max - graph_min) * glm::vec2(t, s01), 0.0f);
+    };
+    const glm::vec3 axes[3] = {to_graph(0, 1), to_graph(0, 0), to_graph(1, 0)};
+    add_polyline(scene, axes, 0.012f, colors::kPolygon);
+    std::vector<glm::vec3> graph, dots;
+    for (int i = 0; i <= 100; ++i) {
+      const float t = static_cast<float>(i) / 100.0f;
+      graph.push_back(to_graph(t, static_cast<float>(table.arc_length(parameter(t)) / table.length())));
+    }
     for (int i = 0; i < kMarkers; ++i) {
       const float t = static_cast<float>(i) / static_cast<float>(kMarkers - 1);
-      float u = 0.0f;
-      if (row == 0) {
-        u = curve.u_begin + t * (curve.u_end - curve.u_begin);  // raw parameter, u = t · u_end
-      } else if (row == 1) {
-        u = table.parameter_at(t * table.length());  // u(s), s = t · L
-      } else {
-        u = table.parameter_at_time(t, velocity);  // u(V(t) · L)
-      }
-      markers.push_back(curve.position(u) + shift);
+      dots.push_back(to_graph(t, static_cast<float>(table.arc_length(parameter(t)) / table.length())) +
+                     glm::vec3(0, 0, 0.03f));
     }
+    add_polyline(scene, graph, 0.018f, mix_color(colors_by_row[row], colors::kPolygon, 0.5f));
+    add_markers(scene, dots, 0.04f, colors_by_row[row]);
     // The first and last markers a little brighter, so the direction of travel reads.
     add_markers(scene, markers, kMarkerRadius, colors_by_row[row]);
     const glm::vec3 ends[2] = {markers.front(), markers.back()};
     add_markers(scene, ends, 1.35f * kMarkerRadius, mix_color(colors_by_row[row], glm::vec3(1.0f), 0.55f));
   }
 
-  scene.camera = camera_for_rect({-0.4f, -2.5f * kRowHeight}, {8.4f, 0.5f * kRowHeight}, aspect, 0.01f);
+  scene.camera = camera_for_rect({-0.4f, -2.5f * kRowHeight},
+                                 {kGraphLeft + kGraphSize + 0.15f, 0.5f * kRowHeight}, aspect, 0.01f);
   char line[160];
   std::snprintf(line, sizeof line,
                 "%d markers at equal time steps t = 0, 0.05, ..., 1 on one Catmull-Rom spline", kMarkers);
@@ -81,6 +103,8 @@ void build_speed(float, float aspect, DemoScene& scene) {
   scene.add_legend(line);
   scene.add_legend(
       "large light markers: t = 0 (left) and t = 1 (right); the keys: x = 0, 0.45, 0.9, 1.5, 4.2, 8");
+  scene.add_legend(
+      "right of each row: distance travelled s/L (up) against time t (across), the same markers");
 }
 
 }  // namespace glskin::demo
