@@ -29,6 +29,9 @@ const CommandSpec kSpec = {
          "--exit-after-frames 1 unless given)"},
         {"no-ui", "", "no panel and no skeleton: the picture 'glskin render' makes"},
         {"then-open", "PATH", "after the first frame, open PATH as if it had been dropped (tests)"},
+        {"keys", "KEYS",
+         "after the first frame, press these keys: letters as on the keyboard, ' ' Space, "
+         "'<' Left, '>' Right, '?' F1, '^' Home (tests)"},
         {"then-size", "WxH", "after the first frame, resize the window (tests)"},
         {"quiet", "", "print nothing but errors"},
     },
@@ -68,6 +71,7 @@ int run_view(const Args& args) {
   options.screenshot = opt.value_or("screenshot", "");
   if (!options.screenshot.empty() && options.exit_after_frames == 0) options.exit_after_frames = 1;
   options.then_open = opt.value_or("then-open", "");
+  options.keys = opt.value_or("keys", "");
   options.no_ui = opt.has("no-ui");
   options.quiet = opt.has("quiet");
   return viewer::run_viewer(options);

@@ -71,6 +71,7 @@ class App {
   void select_animation(int index);
   void frame_all();
   void handle_keys();
+  void press_scripted_keys();
   void handle_mouse();
   void draw_frame();
   bool write_screenshot(const std::string& path);
@@ -210,6 +211,7 @@ bool App::load(const std::string& path, const std::string& animation_text) {
   }
   if (!error.empty()) {
     state_.error = error;
+    state_.path_field = path;  // there to fix a typo and press Open again
     if (!options_.quiet) std::fprintf(stderr, "glskin view: %s\n", error.c_str());
     return false;
   }
@@ -234,8 +236,9 @@ void App::select_animation(int index) {
 
 void App::frame_all() {
   glm::vec3 lo(0.0f), hi(0.0f);
-  // As `render --camera auto`: the bounds over the whole clip; nothing to bound frames the origin.
-  if (!model_bounds(model_, playback_.animation(), lo, hi)) lo = hi = glm::vec3(0.0f);
+  // As `render --camera auto`: the bounds over the whole clip on show (the rest pose when the bind
+  // pose is on); nothing to bound frames the origin.
+  if (!model_bounds(model_, playback_.evaluated_animation(), lo, hi)) lo = hi = glm::vec3(0.0f);
   camera_.frame(lo, hi, height_ > 0 ? static_cast<float>(view_width_) / height_ : 1.0f);
   model_radius_ = std::max(0.5f * glm::length(hi - lo), 1e-3f);
   camera_touched_ = false;
@@ -303,6 +306,22 @@ void App::handle_keys() {
     }
   }
   key_count_ = 0;
+}
+
+void App::press_scripted_keys() {
+  // --keys: letters and digits are their keys; ' ' Space, '<' Left, '>' Right, '?' F1, '^' Home.
+  for (char c : options_.keys) {
+    int key = GLFW_KEY_UNKNOWN;
+    if (c >= 'a' && c <= 'z') key = GLFW_KEY_A + (c - 'a');
+    if (c >= 'A' && c <= 'Z') key = GLFW_KEY_A + (c - 'A');
+    if (c >= '0' && c <= '9') key = GLFW_KEY_0 + (c - '0');
+    if (c == ' ') key = GLFW_KEY_SPACE;
+    if (c == '<') key = GLFW_KEY_LEFT;
+    if (c == '>') key = GLFW_KEY_RIGHT;
+    if (c == '?') key = GLFW_KEY_F1;
+    if (c == '^') key = GLFW_KEY_HOME;
+    if (key != GLFW_KEY_UNKNOWN && key_count_ < static_cast<int>(keys_.size())) keys_[key_count_++] = key;
+  }
 }
 
 void App::handle_mouse() {
@@ -480,6 +499,7 @@ int App::run() {
   for (int frame = 0; !quit_ && !window_->should_close(); ++frame) {
     glfwPollEvents();
     if (frame == 1 && !options_.then_open.empty()) dropped_.push_back(options_.then_open);
+    if (frame == 1) press_scripted_keys();
     if (frame == 1 && options_.then_width > 0)
       glfwSetWindowSize(window_->handle(), options_.then_width, options_.then_height);
     for (const std::string& path : dropped_) load(path, "");

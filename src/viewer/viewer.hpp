@@ -15,10 +15,11 @@ struct ViewerOptions {
   int width = 1280, height = 800;
   uint32_t background = 0x30343c;
   // Scripting, for tests and batch pictures:
-  std::optional<float> time;            // paused at this time (seconds), as `glskin render --time`
-  int exit_after_frames = 0;            // > 0: render this many frames, then exit 0
-  std::string screenshot;               // write the last frame's back buffer here (before the swap)
-  std::string then_open;                // after the first frame, open this file as if it had been dropped
+  std::optional<float> time;  // paused at this time (seconds), as `glskin render --time`
+  int exit_after_frames = 0;  // > 0: render this many frames, then exit 0
+  std::string screenshot;     // write the last frame's back buffer here (before the swap)
+  std::string then_open;      // after the first frame, open this file as if it had been dropped
+  std::string keys;           // after the first frame, press these keys (see App::press_scripted_keys)
   int then_width = 0, then_height = 0;  // > 0: after the first frame, resize the window to this
   bool no_ui = false;                   // no panel, no help: the picture `render` makes
   bool quiet = false;

@@ -33,6 +33,12 @@ viewer_test(matches_render_rest match ${GLSKIN_BIN} ${VIEWER_OUT} ${TENTACLE} 20
 viewer_test(matches_render_odd_size match ${GLSKIN_BIN} ${VIEWER_OUT} ${TENTACLE} 333x207 0.35)
 viewer_test(matches_render_background match ${GLSKIN_BIN} ${VIEWER_OUT} ${TENTACLE} 128x128 0.2 --background ff8000)
 viewer_test(resize_to_odd_size resize ${GLSKIN_BIN} ${VIEWER_OUT} ${TENTACLE} 256x256 317x199 0.7)
+# Keys, pressed through --keys after the first frame: Home rewinds, B then F shows the bind pose framed, two steps
+# back from 0.7 s land on 0.7 - 2/30 s, Space resumes play (so the picture is not the paused one).
+viewer_test(key_home_rewinds keys ${GLSKIN_BIN} ${VIEWER_OUT} ${TENTACLE} 256x256 1.2 ^ 0)
+viewer_test(key_b_bind_pose keys ${GLSKIN_BIN} ${VIEWER_OUT} ${TENTACLE} 256x256 1.2 BF 0 --animation none)
+viewer_test(key_steps_back keys ${GLSKIN_BIN} ${VIEWER_OUT} ${TENTACLE} 256x256 0.7 << 0.6333333)
+viewer_test(key_w_wireframe wireframe ${GLSKIN_BIN} ${VIEWER_OUT} ${TENTACLE} 256x256 0.7)
 viewer_test(bad_model_keeps_running bad_model ${GLSKIN_BIN} ${VIEWER_OUT} ${TENTACLE} ${BAD_MODEL})
 viewer_test(panel_screenshot panel ${GLSKIN_BIN} ${VIEWER_OUT} ${TENTACLE} 900x640 0.7 ${VIEWER_OUT}/panel.png)
 if(TARGET glskin_demo)

@@ -4,6 +4,8 @@
 #
 # Usage: viewer_test.sh CASE GLSKIN OUT_DIR [ARGS...]
 #   match MODEL SIZE TIME [RENDER/VIEW ARGS...]  view --no-ui screenshot == render, same everything
+#   keys MODEL SIZE TIME KEYS RENDER_TIME [RENDER ARGS...]  view at TIME, keys pressed (--keys), == render
+#   wireframe MODEL SIZE TIME                     W changes the picture (and only the mesh's pixels)
 #   resize MODEL SIZE NEW_SIZE TIME               resized after the first frame: == render at NEW_SIZE
 #   bad_model GOOD BAD                            a bad file (first or dropped later) keeps the viewer alive
 #   no_display MODEL                              exit 2, one line that suggests 'glskin render'
@@ -34,6 +36,27 @@ case "$case_name" in
     "$glskin" view "$model" --size "$size" --time "$time" --no-ui --exit-after-frames 3 \
       --screenshot "$out/${name}_view.png" --quiet "$@" || fail "view exited $?"
     compare_pair "$out/${name}_render.png" "$out/${name}_view.png" "$out/${name}_diff.png"
+    ;;
+  keys)
+    model="$1" size="$2" time="$3" keys="$4" render_time="$5"
+    shift 5
+    name="keys_$(tr -c 'a-zA-Z0-9' '_' <<<"$keys")_${render_time}"
+    "$glskin" render "$model" --size "$size" --time "$render_time" --output "$out/${name}_render.png" --overwrite \
+      --quiet "$@" || fail "render failed"
+    rm -f "$out/${name}_view.png"
+    "$glskin" view "$model" --size "$size" --time "$time" --keys "$keys" --no-ui --exit-after-frames 3 \
+      --screenshot "$out/${name}_view.png" --quiet || fail "view exited $?"
+    compare_pair "$out/${name}_render.png" "$out/${name}_view.png" "$out/${name}_diff.png"
+    ;;
+  wireframe)
+    model="$1" size="$2" time="$3"
+    "$glskin" render "$model" --size "$size" --time "$time" --output "$out/wire_render.png" --overwrite --quiet ||
+      fail "render failed"
+    rm -f "$out/wire_view.png"
+    "$glskin" view "$model" --size "$size" --time "$time" --keys W --no-ui --exit-after-frames 3 \
+      --screenshot "$out/wire_view.png" --quiet || fail "view exited $?"
+    # The corners are background in both; a wireframe differs from the filled mesh somewhere.
+    "$glskin" compare "$out/wire_render.png" "$out/wire_view.png" >/dev/null && fail "wireframe looks like the filled mesh"
     ;;
   resize)
     model="$1" size="$2" new_size="$3" time="$4"
