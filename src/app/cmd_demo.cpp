@@ -5,8 +5,10 @@
 #include "app/output_pattern.hpp"
 #include "demo/demo.hpp"
 #include "demo/demo_renderer.hpp"
+#include "image/layout.hpp"
 #include "image/png_io.hpp"
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <string>
@@ -27,11 +29,16 @@ const CommandSpec kSpec = {
         {"time", "T", "the moment to show, in seconds (animated demos)"},
         {"frames", "N", "render N frames over the demo's animation (animated demos)"},
         {"backend", "B", "auto | egl | osmesa (default auto: EGL, else OSMesa)"},
+        {"no-contact-sheet", "", "with --frames, do not write the contact sheet (<pattern>_sheet.png)"},
         {"overwrite", "", "replace output files that exist (default: refuse and exit 2)"},
         {"quiet", "", "print nothing but errors"},
     },
     0,
     1};
+
+// As `render`: at most this many frames on the contact sheet, each scaled to fit a cell.
+constexpr int kMaxSheetFrames = 48;
+constexpr int kSheetCell = 256;
 
 std::string demo_names() {
   std::string names;
@@ -88,11 +95,15 @@ int run_demo(const Args& args) {
   if (frames > 1 && !pattern.has_number())
     return fail_usage("demo", "--output " + pattern_text + ": rendering " + std::to_string(frames) +
                                   " frames needs a frame number in the pattern, e.g. %04d");
+  const bool write_sheet = frames > 1 && !opt.has("no-contact-sheet");
   // Refuse before rendering anything, so a run never leaves half the frames replaced.
-  if (!opt.has("overwrite"))
+  if (!opt.has("overwrite")) {
     for (int i = 0; i < frames; ++i)
       if (std::filesystem::exists(pattern.frame(i)))
         return fail_usage("demo", pattern.frame(i) + " exists (use --overwrite to replace it)");
+    if (write_sheet && std::filesystem::exists(pattern.sheet()))
+      return fail_usage("demo", pattern.sheet() + " exists (use --overwrite to replace it)");
+  }
 
   HeadlessSession session;
   if (std::string e = session.open(backend); !e.empty()) return fail_usage("demo", e);
@@ -105,16 +116,28 @@ int run_demo(const Args& args) {
   demo::DemoRenderer renderer(session.gl(), session.renderer());
   const float aspect = static_cast<float>(width) / static_cast<float>(height);
   image::Image frame;
+  std::vector<image::Image> sheet_frames;
+  const int sheet_step = std::max(1, (frames + kMaxSheetFrames - 1) / kMaxSheetFrames);
   for (int i = 0; i < frames; ++i) {
     demo::DemoScene scene;
     demo->build(times[i], aspect, scene);
     if (std::string e = renderer.render(scene, width, height); !e.empty()) return fail_usage("demo", e);
     session.read_frame(frame);
     if (std::string e = image::write_png(pattern.frame(i), frame); !e.empty()) return fail_usage("demo", e);
+    if (write_sheet && i % sheet_step == 0) {
+      const float scale = std::min(1.0f, std::min(float(kSheetCell) / width, float(kSheetCell) / height));
+      sheet_frames.push_back(
+          image::resize_box(frame, std::max(1, int(width * scale)), std::max(1, int(height * scale))));
+    }
     if (!quiet && i == 0) {
       std::printf("%s: %s\n", demo->name, demo->summary);
       for (const std::string& line : scene.legend()) std::printf("  %s\n", line.c_str());
     }
+  }
+  if (write_sheet) {
+    const image::Image sheet = image::contact_sheet(sheet_frames, kSheetCell, kSheetCell, 0, 0x202226ff);
+    if (std::string e = image::write_png(pattern.sheet(), sheet); !e.empty()) return fail_usage("demo", e);
+    if (!quiet) std::printf("contact sheet: %s\n", pattern.sheet().c_str());
   }
   if (!quiet)
     std::printf("wrote %d frame%s: %s%s%s\n", frames, frames == 1 ? "" : "s", pattern.frame(0).c_str(),

@@ -119,7 +119,7 @@ float add_twist_graph(DemoScene& scene, const anim::path::PathAnimation& frenet,
     graph.push_back(to_plot(static_cast<float>(i) / kSteps, twist[static_cast<size_t>(i)]) +
                     glm::vec3(0, 0, 0.02f));
   add_polyline(scene, graph, 0.04f, kRibbonFront);
-  const float x_now = std::fmod(std::fmod(time, kDuration) + kDuration, kDuration) / kDuration;
+  const float x_now = time / kDuration;
   scene.add(sphere(to_plot(x_now, 0.0f) + glm::vec3(0, 0, 0.05f), 0.08f, 12, 8), {colors::kObject});
   scene.add_line(to_plot(x_now, lowest), to_plot(x_now, highest), rgb(0x6d788c));
   return glm::degrees(twist.back());
@@ -127,8 +127,10 @@ float add_twist_graph(DemoScene& scene, const anim::path::PathAnimation& frenet,
 
 }  // namespace
 
-void build_path_frames(float time, float aspect, DemoScene& scene) {
+void build_path_frames(float any_time, float aspect, DemoScene& scene) {
   set_demo_lighting(scene);
+  // The lap loops (PathAnimation itself clamps): any --time lands on it.
+  const float time = std::fmod(std::fmod(any_time, kDuration) + kDuration, kDuration);
   const math::Curve knot = anim::path::torus_knot(2, 3, 2.0f, 0.8f);
   // Both flights start with the same frame: the RMF's initial normal is Frenet's at u = 0.
   const glm::vec3 initial_normal = anim::path::frenet_frame(knot, knot.u_begin).normal;
