@@ -130,7 +130,10 @@ inline const Solver kIterative[] = {Solver::Ccd, Solver::Fabrik, Solver::Jacobia
 inline Options options_for(Solver s) {
   Options o;
   o.max_iterations = s == Solver::JacobianTranspose ? 5000 : 1000;
-  if (s == Solver::JacobianTranspose) o.tolerance = 5e-5f;
+  if (s == Solver::JacobianTranspose) {
+    o.tolerance = 5e-5f;
+    o.stall_iterations = 50;  // its progress is slow but steady: a short stall window would end it early
+  }
   return o;
 }
 

@@ -57,7 +57,8 @@ TEST(Solvers, UnreachableTargetsGiveAStraightChainPointingAtThem) {
       const glm::vec3 root = positions(c).front();
       const glm::vec3 dir = glm::normalize(glm::vec3(0.3f, -1.0f, 0.5f));
       const glm::vec3 target = root + 2.0f * length * dir;
-      const Result r = solve_chain(c.chain, c.local, c.parent, Target{target}, s, options_for(s));
+      const Options o = options_for(s);
+      const Result r = solve_chain(c.chain, c.local, c.parent, Target{target}, s, o);
       SCOPED_TRACE(std::string(solver_name(s)) + " n=" + std::to_string(n));
       EXPECT_FALSE(r.reached);
       EXPECT_NE(r.status, Status::Reached);
@@ -65,7 +66,7 @@ TEST(Solvers, UnreachableTargetsGiveAStraightChainPointingAtThem) {
       if (s != Solver::TwoBone) {
         EXPECT_EQ(r.status, Status::Stalled);
       }
-      EXPECT_LT(r.iterations, 50);
+      EXPECT_LE(r.iterations, o.stall_iterations + 2);  // the straight chain is the answer from the start
       for (const glm::vec3& p : positions(c)) {
         const glm::vec3 off = p - root;
         EXPECT_LE(glm::length(off - glm::dot(off, dir) * dir), 2e-3f * length);  // on the line
@@ -166,6 +167,32 @@ TEST(Solvers, IterativeSolversAgreeWithTheAnalyticTwoBone) {
       const std::vector<glm::vec3> got = positions(c);
       EXPECT_LE(glm::length(got[2] - want[2]), 1e-4f * length);
       EXPECT_LE(glm::length(got[1] - want[1]), 1e-3f * length);
+    }
+  }
+}
+
+// On longer chains the pole is a swivel about the root → tip line: the inner joints lean to its side,
+// and the tip is where it would be without it.
+TEST(Solvers, PoleSwivelsLongerChainsWithoutMovingTheTip) {
+  for (Solver s : kIterative) {
+    TestChain c = rig_chain(5, 19);
+    const float length = chain_length(c);
+    const glm::vec3 root = positions(c).front();
+    Target t{reachable_target(c, 1900)};
+    t.has_pole = true;
+    for (const glm::vec3 side : {glm::vec3(0, 0, 1), glm::vec3(0, 0, -1)}) {
+      t.pole = root + 3.0f * length * side;
+      TestChain solved = c;
+      const Result r = solve_chain(solved.chain, solved.local, solved.parent, t, s, options_for(s));
+      SCOPED_TRACE(solver_name(s));
+      EXPECT_TRUE(r.reached);
+      const std::vector<glm::vec3> p = positions(solved);
+      const glm::vec3 axis = glm::normalize(p.back() - p.front());
+      auto perp = [&](const glm::vec3& v) { return v - glm::dot(v, axis) * axis; };
+      glm::vec3 lean(0.0f);
+      for (size_t i = 1; i + 1 < p.size(); ++i) lean += perp(p[i] - p[0]);
+      // The lean points at the pole: the angle between them (about the axis) is zero.
+      EXPECT_GT(glm::dot(glm::normalize(lean), glm::normalize(perp(t.pole - p[0]))), 0.9999f);
     }
   }
 }

@@ -62,7 +62,8 @@ struct Options {
                                     // of the chain length (Buss 2004, "clamping the error")
   float max_joint_step = 0.5f;      // Jacobian: largest rotation of one joint per step, radians
   float orientation_weight = 1.0f;  // length per radian of orientation error, × the chain length
-  float weight = 1.0f;              // blend with the incoming pose: 0 = unchanged, 1 = the solved pose
+  float weight = 1.0f;  // blend with the incoming pose: 1 = the solved pose, 0 = unchanged (nothing is
+                        // solved; the result reports the incoming pose, as with max_iterations 0)
 };
 
 enum class Status : uint8_t {
