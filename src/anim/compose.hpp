@@ -44,10 +44,9 @@ inline __m128 rotation_column(__m128 p, __m128 q, __m128 q_sign, __m128 diag_sig
 }
 }  // namespace detail
 
-// The same with SSE: each rotation column from two lane-shuffled products of q and s·q. Equal to
-// compose_trs_scalar up to the sign of zeros (tests/anim test_compose).
-inline glm::mat4 compose_trs(const scene::Transform& t) {
-  using detail::shuffle;
+namespace detail {
+// The three columns of R·S (lane 3 zero), as compose_trs_scalar computes them.
+inline void trs_columns(const scene::Transform& t, __m128& c0, __m128& c1, __m128& c2) {
   const glm::quat& r = t.rotation;
   const float n = r.x * r.x + r.y * r.y + r.z * r.z + r.w * r.w;
   const float s = n > 0.0f ? 2.0f / n : 0.0f;
@@ -58,22 +57,33 @@ inline glm::mat4 compose_trs(const scene::Transform& t) {
   const __m128 neg2 = _mm_castsi128_ps(_mm_set_epi32(0, static_cast<int>(0x80000000u), 0, 0));
   const __m128 xyz = _mm_castsi128_ps(_mm_set_epi32(0, -1, -1, -1));
   // col0 = (1 − (yy + zz), xy + wz, xz − wy): P = (yy, xy, xz), Q = (zz, wz, wy).
-  __m128 c0 = detail::rotation_column(_mm_mul_ps(shuffle<1, 0, 0, 3>(q), shuffle<1, 1, 2, 3>(q2)),
-                                      _mm_mul_ps(shuffle<2, 3, 3, 3>(q), shuffle<2, 2, 1, 3>(q2)), neg2, neg0,
-                                      _mm_set_ps(0, 0, 0, 1));
+  c0 = rotation_column(_mm_mul_ps(shuffle<1, 0, 0, 3>(q), shuffle<1, 1, 2, 3>(q2)),
+                       _mm_mul_ps(shuffle<2, 3, 3, 3>(q), shuffle<2, 2, 1, 3>(q2)), neg2, neg0,
+                       _mm_set_ps(0, 0, 0, 1));
   // col1 = (xy − wz, 1 − (xx + zz), yz + wx): P = (xy, xx, yz), Q = (wz, zz, wx).
-  __m128 c1 = detail::rotation_column(_mm_mul_ps(shuffle<0, 0, 1, 3>(q), shuffle<1, 0, 2, 3>(q2)),
-                                      _mm_mul_ps(shuffle<3, 2, 3, 3>(q), shuffle<2, 2, 0, 3>(q2)), neg0, neg1,
-                                      _mm_set_ps(0, 0, 1, 0));
+  c1 = rotation_column(_mm_mul_ps(shuffle<0, 0, 1, 3>(q), shuffle<1, 0, 2, 3>(q2)),
+                       _mm_mul_ps(shuffle<3, 2, 3, 3>(q), shuffle<2, 2, 0, 3>(q2)), neg0, neg1,
+                       _mm_set_ps(0, 0, 1, 0));
   // col2 = (xz + wy, yz − wx, 1 − (xx + yy)): P = (xz, yz, xx), Q = (wy, wx, yy).
-  __m128 c2 = detail::rotation_column(_mm_mul_ps(shuffle<0, 1, 0, 3>(q), shuffle<2, 2, 0, 3>(q2)),
-                                      _mm_mul_ps(shuffle<3, 3, 1, 3>(q), shuffle<1, 0, 1, 3>(q2)), neg1, neg2,
-                                      _mm_set_ps(0, 1, 0, 0));
+  c2 = rotation_column(_mm_mul_ps(shuffle<0, 1, 0, 3>(q), shuffle<2, 2, 0, 3>(q2)),
+                       _mm_mul_ps(shuffle<3, 3, 1, 3>(q), shuffle<1, 0, 1, 3>(q2)), neg1, neg2,
+                       _mm_set_ps(0, 1, 0, 0));
+  c0 = _mm_and_ps(_mm_mul_ps(c0, _mm_set1_ps(t.scale.x)), xyz);
+  c1 = _mm_and_ps(_mm_mul_ps(c1, _mm_set1_ps(t.scale.y)), xyz);
+  c2 = _mm_and_ps(_mm_mul_ps(c2, _mm_set1_ps(t.scale.z)), xyz);
+}
+}  // namespace detail
+
+// The same with SSE: each rotation column from two lane-shuffled products of q and s·q. Equal to
+// compose_trs_scalar up to the sign of zeros (tests/anim test_compose).
+inline glm::mat4 compose_trs(const scene::Transform& t) {
+  __m128 c0, c1, c2;
+  detail::trs_columns(t, c0, c1, c2);
   glm::mat4 m;
   float* pm = &m[0][0];
-  _mm_storeu_ps(pm, _mm_and_ps(_mm_mul_ps(c0, _mm_set1_ps(t.scale.x)), xyz));
-  _mm_storeu_ps(pm + 4, _mm_and_ps(_mm_mul_ps(c1, _mm_set1_ps(t.scale.y)), xyz));
-  _mm_storeu_ps(pm + 8, _mm_and_ps(_mm_mul_ps(c2, _mm_set1_ps(t.scale.z)), xyz));
+  _mm_storeu_ps(pm, c0);
+  _mm_storeu_ps(pm + 4, c1);
+  _mm_storeu_ps(pm + 8, c2);
   m[3] = glm::vec4(t.translation, 1.0f);
   return m;
 }
@@ -119,9 +129,36 @@ inline glm::mat4 affine_mul(const glm::mat4& a, const glm::mat4& b) {
   }
   return r;
 }
+
+// parent × compose_trs(t) without storing the local matrix: its columns stay in registers and are
+// broadcast from there. Equal to affine_mul(parent, compose_trs(t)) (same operations, same order).
+inline void world_from_parent(const glm::mat4& parent, const scene::Transform& t, glm::mat4& out) {
+  using detail::shuffle;
+  const __m128 xyz = _mm_castsi128_ps(_mm_set_epi32(0, -1, -1, -1));
+  __m128 c[3];
+  detail::trs_columns(t, c[0], c[1], c[2]);
+  const float* pa = &parent[0][0];
+  const __m128 a0 = _mm_loadu_ps(pa), a1 = _mm_loadu_ps(pa + 4), a2 = _mm_loadu_ps(pa + 8),
+               a3 = _mm_loadu_ps(pa + 12);
+  float* po = &out[0][0];
+  for (int k = 0; k < 3; ++k) {
+    const __m128 sum = _mm_add_ps(
+        _mm_add_ps(_mm_mul_ps(a0, shuffle<0, 0, 0, 0>(c[k])), _mm_mul_ps(a1, shuffle<1, 1, 1, 1>(c[k]))),
+        _mm_mul_ps(a2, shuffle<2, 2, 2, 2>(c[k])));
+    _mm_storeu_ps(po + 4 * k, _mm_and_ps(sum, xyz));
+  }
+  const __m128 sum = _mm_add_ps(_mm_add_ps(_mm_add_ps(_mm_mul_ps(a0, _mm_set1_ps(t.translation.x)),
+                                                      _mm_mul_ps(a1, _mm_set1_ps(t.translation.y))),
+                                           _mm_mul_ps(a2, _mm_set1_ps(t.translation.z))),
+                                a3);
+  _mm_storeu_ps(po + 12, _mm_or_ps(_mm_and_ps(sum, xyz), _mm_set_ps(1.0f, 0.0f, 0.0f, 0.0f)));
+}
 #else
 inline glm::mat4 affine_mul(const glm::mat4& a, const glm::mat4& b) {
   return affine_mul_scalar(a, b);
+}
+inline void world_from_parent(const glm::mat4& parent, const scene::Transform& t, glm::mat4& out) {
+  out = affine_mul(parent, compose_trs(t));
 }
 #endif
 

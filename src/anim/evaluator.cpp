@@ -110,6 +110,7 @@ Evaluator::Evaluator(const scene::Asset& asset) : asset_(asset) {
     ranges.vec3.begin = static_cast<int>(vec3_channels_.size());
     ranges.rotation.begin = static_cast<int>(rotation_channels_.size());
     ranges.constant.begin = static_cast<int>(constant_channels_.size());
+    ranges.timelines.begin = static_cast<int>(timelines_.size());
     for (const scene::Channel& ch : animation.channels) {
       if (ch.node < 0 || ch.node >= node_count) continue;
       if (ch.sampler < 0 || ch.sampler >= static_cast<int>(animation.samplers.size())) continue;
@@ -134,7 +135,17 @@ Evaluator::Evaluator(const scene::Asset& asset) : asset_(asset) {
         }
       }
       if (linear && keys >= 2 && ch.path != scene::TargetPath::Weights) {
-        const LinearChannel c{s.times.data(), s.values.data(), keys - 1, 0, float_offset(ch.node, ch.path)};
+        int timeline = ranges.timelines.begin;
+        for (; timeline < static_cast<int>(timelines_.size()); ++timeline) {
+          const Timeline& line = timelines_[timeline];
+          if (line.times == s.times.data() ||
+              (line.last == keys - 1 &&
+               std::memcmp(line.times, s.times.data(), static_cast<size_t>(keys) * sizeof(float)) == 0))
+            break;
+        }
+        if (timeline == static_cast<int>(timelines_.size()))
+          timelines_.push_back(Timeline{s.times.data(), keys - 1, 0, -1, 0, 0.0f});
+        const LinearChannel c{s.values.data(), timeline, float_offset(ch.node, ch.path)};
         (ch.path == scene::TargetPath::Rotation ? rotation_channels_ : vec3_channels_).push_back(c);
         continue;
       }
@@ -150,6 +161,7 @@ Evaluator::Evaluator(const scene::Asset& asset) : asset_(asset) {
     ranges.vec3.end = static_cast<int>(vec3_channels_.size());
     ranges.rotation.end = static_cast<int>(rotation_channels_.size());
     ranges.constant.end = static_cast<int>(constant_channels_.size());
+    ranges.timelines.end = static_cast<int>(timelines_.size());
     animation_channels_.push_back(ranges);
     animated_begin_.push_back(static_cast<int>(animated_nodes_.size()));
   }
@@ -189,17 +201,19 @@ void Evaluator::sample_local(int animation, float time) {
     for (int k = 0; k < c.width; ++k) local[c.out + k] = c.value[k];
   }
   // LINEAR, the sampler's rules (sample.hpp): clamp outside the keys, a NaN time reads as the first.
-  // Returns the key interval k and the fraction u, or -1 with `key` the clamped key's index.
-  const auto locate = [time](LinearChannel& c, float& u, int& key) {
+  // Each timeline's interval k and fraction u, or k = -1 and the clamped key.
+  for (int l = ranges.timelines.begin; l < ranges.timelines.end; ++l) {
+    Timeline& c = timelines_[l];
+    c.k = -1;
     if (!(time > c.times[0])) {
       c.cursor = 0;
-      key = 0;
-      return -1;
+      c.key = 0;
+      continue;
     }
     if (time >= c.times[c.last]) {
       c.cursor = c.last - 1;
-      key = c.last;
-      return -1;
+      c.key = c.last;
+      continue;
     }
     int k = c.cursor;  // forward playback: the same interval or the next one, without a call
     if (!(c.times[k] <= time)) {
@@ -211,21 +225,21 @@ void Evaluator::sample_local(int animation, float time) {
         k = find_key(c.times, c.last + 1, time, c.cursor);
       }
     }
-    u = (time - c.times[k]) / (c.times[k + 1] - c.times[k]);
-    return k;
-  };
+    c.k = k;
+    c.u = (time - c.times[k]) / (c.times[k + 1] - c.times[k]);
+  }
+  const Timeline* lines = timelines_.data();
 
   for (int i = ranges.vec3.begin; i < ranges.vec3.end; ++i) {
-    LinearChannel& c = vec3_channels_[i];
+    const LinearChannel& c = vec3_channels_[i];
+    const Timeline& line = lines[c.timeline];
     float* out = local + c.out;
-    float u = 0.0f;
-    int key = 0;
-    const int k = locate(c, u, key);
-    if (k < 0) {
-      for (int j = 0; j < 3; ++j) out[j] = c.values[3 * key + j];
+    if (line.k < 0) {
+      for (int j = 0; j < 3; ++j) out[j] = c.values[3 * line.key + j];
       continue;
     }
-    const float* v = c.values + 3 * k;
+    const float* v = c.values + 3 * line.k;
+    const float u = line.u;
     for (int j = 0; j < 3; ++j) out[j] = v[j] + u * (v[j + 3] - v[j]);
   }
 
@@ -238,10 +252,13 @@ void Evaluator::sample_local(int animation, float time) {
   for (; i + 4 <= ranges.rotation.end; i += 4) {
     const float* a[4];
     float u[4] = {0, 0, 0, 0};
-    int k[4], key[4];
+    int k[4];
     for (int l = 0; l < 4; ++l) {
-      k[l] = locate(rotation_channels_[i + l], u[l], key[l]);
-      a[l] = rotation_channels_[i + l].values + 4 * (k[l] < 0 ? key[l] : k[l]);
+      const LinearChannel& c = rotation_channels_[i + l];
+      const Timeline& line = lines[c.timeline];
+      k[l] = line.k;
+      u[l] = line.k < 0 ? 0.0f : line.u;
+      a[l] = c.values + 4 * (line.k < 0 ? line.key : line.k);
     }
     __m128 ax = _mm_loadu_ps(a[0]), ay = _mm_loadu_ps(a[1]), az = _mm_loadu_ps(a[2]), aw = _mm_loadu_ps(a[3]);
     _MM_TRANSPOSE4_PS(ax, ay, az, aw);
@@ -296,16 +313,14 @@ void Evaluator::sample_local(int animation, float time) {
   }
 #endif
   for (; i < ranges.rotation.end; ++i) {
-    LinearChannel& c = rotation_channels_[i];
+    const LinearChannel& c = rotation_channels_[i];
+    const Timeline& line = lines[c.timeline];
     float* out = local + c.out;
-    float u = 0.0f;
-    int key = 0;
-    const int k = locate(c, u, key);
-    if (k < 0) {
-      for (int j = 0; j < 4; ++j) out[j] = c.values[4 * key + j];
+    if (line.k < 0) {
+      for (int j = 0; j < 4; ++j) out[j] = c.values[4 * line.key + j];
       continue;
     }
-    interpolate_rotation(c.values + 4 * k, c.values + 4 * k + 4, u, out);
+    interpolate_rotation(c.values + 4 * line.k, c.values + 4 * line.k + 4, line.u, out);
   }
 
   float* scratch = scratch_.data();
@@ -349,8 +364,11 @@ void Evaluator::update_world() {
     if (use_matrix_[n]) {
       world[n] = p >= 0 ? affine_mul(world[p], asset_.nodes[n].matrix) : asset_.nodes[n].matrix;
     } else {
-      const glm::mat4 m = compose_trs(local[n]);
-      world[n] = p >= 0 ? affine_mul(world[p], m) : m;
+      if (p >= 0) {
+        world_from_parent(world[p], local[n], world[n]);
+      } else {
+        world[n] = compose_trs(local[n]);
+      }
     }
   }
 }

@@ -50,14 +50,23 @@ class Evaluator {
     int cursor;
   };
 
+  // A key time array shared by LINEAR channels: baked clips key every channel at the same times, so
+  // the key interval is found once per frame for all of them (the per-timeline cursor makes forward
+  // playback search-free). k < 0 = clamped, to key `key`.
+  struct Timeline {
+    const float* times;
+    int last;    // key count − 1
+    int cursor;  // key interval of the last call, in [0, last − 1]
+    int k;       // this frame's interval, or −1
+    int key;     // this frame's clamped key when k < 0
+    float u;     // this frame's fraction in the interval
+  };
   // A LINEAR translation/scale (width 3) or rotation (width 4) channel with 2+ keys: the hot path,
   // sampled inline without the generic sampler's dispatch. `out` is a float offset into pose_.local
   // (an index, not a pointer, so copying the evaluator stays valid).
   struct LinearChannel {
-    const float* times;
     const float* values;
-    int last;    // key count − 1
-    int cursor;  // key interval of the last call, in [0, last − 1]
+    int timeline;
     int out;
   };
   // A channel whose keys all hold one value (a static track, typically scale 1): written each call
@@ -71,7 +80,7 @@ class Evaluator {
     int begin, end;
   };
   struct AnimationChannels {
-    Range generic, vec3, rotation, constant;
+    Range generic, vec3, rotation, constant, timelines;
   };
 
   void select(int animation);
@@ -85,6 +94,7 @@ class Evaluator {
   std::vector<uint8_t> use_matrix_;
   std::vector<std::vector<int>> skin_joints_;  // per skin: joint node, -1 when out of range
   std::vector<Channel> channels_;              // valid channels not on a fast path below, back to back
+  std::vector<Timeline> timelines_;
   std::vector<LinearChannel> vec3_channels_;
   std::vector<LinearChannel> rotation_channels_;
   std::vector<ConstantChannel> constant_channels_;

@@ -58,6 +58,9 @@ TEST(Compose, SimdTrsAndAffineProductEqualTheScalarForms) {
     const glm::mat4 a = anim::compose_trs(ta), b = anim::compose_trs(tb);
     expect_equal(a, anim::compose_trs_scalar(ta));
     expect_equal(anim::affine_mul(a, b), anim::affine_mul_scalar(a, b));
+    glm::mat4 fused;
+    anim::world_from_parent(a, tb, fused);
+    expect_equal(fused, anim::affine_mul_scalar(anim::compose_trs_scalar(ta), anim::compose_trs_scalar(tb)));
   }
   scene::Transform zero;
   zero.rotation = glm::quat(0, 0, 0, 0);  // s = 0: the scale alone on the diagonal
