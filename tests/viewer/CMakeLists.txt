@@ -39,6 +39,8 @@ viewer_test(key_home_rewinds keys ${GLSKIN_BIN} ${VIEWER_OUT} ${TENTACLE} 256x25
 viewer_test(key_b_bind_pose keys ${GLSKIN_BIN} ${VIEWER_OUT} ${TENTACLE} 256x256 1.2 BF 0 --animation none)
 viewer_test(key_steps_back keys ${GLSKIN_BIN} ${VIEWER_OUT} ${TENTACLE} 256x256 0.7 << 0.6333333)
 viewer_test(key_w_wireframe wireframe ${GLSKIN_BIN} ${VIEWER_OUT} ${TENTACLE} 256x256 0.7)
+viewer_test(key_p_screenshots_never_overwrite screenshot_key ${GLSKIN_BIN} ${VIEWER_OUT} ${TENTACLE})
+viewer_test(opens_without_a_model empty ${GLSKIN_BIN} ${VIEWER_OUT})
 viewer_test(bad_model_keeps_running bad_model ${GLSKIN_BIN} ${VIEWER_OUT} ${TENTACLE} ${BAD_MODEL})
 viewer_test(panel_screenshot panel ${GLSKIN_BIN} ${VIEWER_OUT} ${TENTACLE} 900x640 0.7 ${VIEWER_OUT}/panel.png)
 if(TARGET glskin_demo)

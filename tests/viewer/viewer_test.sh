@@ -6,6 +6,7 @@
 #   match MODEL SIZE TIME [RENDER/VIEW ARGS...]  view --no-ui screenshot == render, same everything
 #   keys MODEL SIZE TIME KEYS RENDER_TIME [RENDER ARGS...]  view at TIME, keys pressed (--keys), == render
 #   wireframe MODEL SIZE TIME                     W changes the picture (and only the mesh's pixels)
+#   screenshot_key MODEL                          P writes glskin_view_0001.png, then _0002 (never overwrites)
 #   resize MODEL SIZE NEW_SIZE TIME               resized after the first frame: == render at NEW_SIZE
 #   bad_model GOOD BAD                            a bad file (first or dropped later) keeps the viewer alive
 #   no_display MODEL                              exit 2, one line that suggests 'glskin render'
@@ -57,6 +58,21 @@ case "$case_name" in
       --screenshot "$out/wire_view.png" --quiet || fail "view exited $?"
     # The corners are background in both; a wireframe differs from the filled mesh somewhere.
     "$glskin" compare "$out/wire_render.png" "$out/wire_view.png" >/dev/null && fail "wireframe looks like the filled mesh"
+    ;;
+  screenshot_key)
+    model="$1"
+    dir="$out/screenshot_key"
+    rm -rf "$dir" && mkdir -p "$dir" && cd "$dir" || fail "no folder $dir"
+    for run in 1 2; do
+      "$glskin" view "$model" --size 160x120 --keys VP --exit-after-frames 3 --quiet || fail "view exited $? (run $run)"
+    done
+    [ -s glskin_view_0001.png ] && [ -s glskin_view_0002.png ] || fail "expected glskin_view_0001.png and _0002.png: $(ls)"
+    [ ! -e glskin_view_0003.png ] || fail "one screenshot per P: $(ls)"
+    ;;
+  empty)
+    # No model at all: the window opens and shows the background until a file is dropped or typed.
+    "$glskin" view --size 200x100 --exit-after-frames 3 --screenshot "$out/empty.png" --quiet || fail "view exited $?"
+    [ -s "$out/empty.png" ] || fail "no screenshot"
     ;;
   resize)
     model="$1" size="$2" new_size="$3" time="$4"
