@@ -7,6 +7,7 @@ add_library(glskin_demo STATIC
   geometry.cpp
   layout.cpp
   palette.cpp
+  orientation_paths.cpp
   demo_curves.cpp
   demo_speed.cpp
   demo_path_frames.cpp

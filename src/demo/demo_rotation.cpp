@@ -7,6 +7,7 @@
 #include "demo/demo.hpp"
 #include "demo/geometry.hpp"
 #include "demo/layout.hpp"
+#include "demo/orientation_paths.hpp"
 #include "demo/palette.hpp"
 #include "math/euler.hpp"
 #include "math/quaternion.hpp"
@@ -26,58 +27,8 @@ namespace {
 constexpr float kDuration = 4.0f;  // Demo::duration: the whole key sequence
 constexpr int kTrailSamples = 240;
 constexpr int kTimeDots = 17;
-constexpr math::EulerOrder kOrder = math::EulerOrder::kZXY;
 const glm::vec2 kCell(3.0f, 2.8f);
 const glm::vec3 kShell = rgb(0x56627a);
-
-using Orientation = std::function<glm::quat(float s)>;  // s in [0, 1] over the whole sequence
-
-glm::vec3 degrees(float a, float b, float c) {
-  return glm::radians(glm::vec3(a, b, c));
-}
-
-// Keys of the top row (Euler angles in degrees, order ZXY).
-const std::vector<glm::vec3> kKeys = {degrees(0, 0, 0), degrees(80, 35, 20), degrees(40, -40, 120),
-                                      degrees(150, 20, 200)};
-// The gimbal-lock pair: theta goes from 30 to 150 degrees, through 90 at half time.
-const std::vector<glm::vec3> kLockKeys = {degrees(0, 30, 0), degrees(230, 150, 180)};
-
-// Piecewise: s in [0, 1] → segment i of n-1 and the local t.
-void segment(size_t keys, float s, size_t& i, float& t) {
-  const float u = std::clamp(s, 0.0f, 1.0f) * static_cast<float>(keys - 1);
-  i = std::min(static_cast<size_t>(u), keys - 2);
-  t = u - static_cast<float>(i);
-}
-
-Orientation euler_interpolation(const std::vector<glm::vec3>& keys) {
-  return [keys](float s) {
-    size_t i;
-    float t;
-    segment(keys.size(), s, i, t);
-    return math::euler_to_quat(keys[i] + t * (keys[i + 1] - keys[i]), kOrder);
-  };
-}
-
-std::vector<glm::quat> key_quats(const std::vector<glm::vec3>& keys) {
-  std::vector<glm::quat> q;
-  for (const glm::vec3& k : keys) q.push_back(math::euler_to_quat(k, kOrder));
-  return q;
-}
-
-Orientation slerp_interpolation(const std::vector<glm::vec3>& keys) {
-  return [q = key_quats(keys)](float s) {
-    size_t i;
-    float t;
-    segment(q.size(), s, i, t);
-    return math::slerp(q[i], q[i + 1], t);
-  };
-}
-
-Orientation squad_interpolation(const std::vector<glm::vec3>& keys) {
-  return [spline = math::SquadSpline(key_quats(keys))](float s) {
-    return spline.evaluate(std::clamp(s, 0.0f, 1.0f) * static_cast<float>(spline.key_count() - 1));
-  };
-}
 
 struct Trail {
   Orientation orientation;
@@ -126,7 +77,7 @@ void add_sphere_panel(DemoScene& scene, const glm::vec2& centre, const std::vect
     add_markers(scene, dots, 0.045f, mix_color(trail.color, glm::vec3(0.0f), 0.35f));
   }
   std::vector<glm::vec3> key_tips;
-  for (const glm::quat& q : key_quats(keys))
+  for (const glm::quat& q : key_quaternions(keys))
     key_tips.push_back(apply(world, math::quat_rotate(q, {0, 0, 1})));
   add_markers(scene, key_tips, 0.07f, colors::kControlPoint);
 
@@ -192,20 +143,20 @@ float add_speed_plot(DemoScene& scene, const glm::vec2& centre, const std::vecto
 void build_rotation(float time, float aspect, DemoScene& scene) {
   set_demo_lighting(scene);
   const float s = std::clamp(time / kDuration, 0.0f, 1.0f);
-  add_sphere_panel(scene, grid_cell_centre(0, 0, kCell), {{euler_interpolation(kKeys), colors::kEuler}},
-                   kKeys, s);
-  add_sphere_panel(scene, grid_cell_centre(1, 0, kCell), {{slerp_interpolation(kKeys), colors::kSlerp}},
-                   kKeys, s);
-  add_sphere_panel(scene, grid_cell_centre(2, 0, kCell), {{squad_interpolation(kKeys), colors::kSquad}},
-                   kKeys, s);
-  add_sphere_panel(scene, grid_cell_centre(0, 1, kCell), {{euler_interpolation(kLockKeys), colors::kEuler}},
-                   kLockKeys, s);
-  add_sphere_panel(scene, grid_cell_centre(1, 1, kCell), {{slerp_interpolation(kLockKeys), colors::kSlerp}},
-                   kLockKeys, s);
-  const float fastest = add_speed_plot(
-      scene, grid_cell_centre(2, 1, kCell),
-      {{euler_interpolation(kLockKeys), colors::kEuler}, {slerp_interpolation(kLockKeys), colors::kSlerp}},
-      s);
+  add_sphere_panel(scene, grid_cell_centre(0, 0, kCell),
+                   {{euler_interpolation(rotation_keys()), colors::kEuler}}, rotation_keys(), s);
+  add_sphere_panel(scene, grid_cell_centre(1, 0, kCell),
+                   {{slerp_interpolation(rotation_keys()), colors::kSlerp}}, rotation_keys(), s);
+  add_sphere_panel(scene, grid_cell_centre(2, 0, kCell),
+                   {{squad_interpolation(rotation_keys()), colors::kSquad}}, rotation_keys(), s);
+  add_sphere_panel(scene, grid_cell_centre(0, 1, kCell),
+                   {{euler_interpolation(gimbal_lock_keys()), colors::kEuler}}, gimbal_lock_keys(), s);
+  add_sphere_panel(scene, grid_cell_centre(1, 1, kCell),
+                   {{slerp_interpolation(gimbal_lock_keys()), colors::kSlerp}}, gimbal_lock_keys(), s);
+  const float fastest = add_speed_plot(scene, grid_cell_centre(2, 1, kCell),
+                                       {{euler_interpolation(gimbal_lock_keys()), colors::kEuler},
+                                        {slerp_interpolation(gimbal_lock_keys()), colors::kSlerp}},
+                                       s);
 
   scene.camera = camera_for_rect({0.0f, -2.0f * kCell.y}, {3.0f * kCell.x, 0.0f}, aspect, 0.01f);
   char line[200];

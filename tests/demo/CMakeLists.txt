@@ -1,8 +1,12 @@
-# Tests of the demo pictures: the geometry helpers (no GL), the command's listing and errors, and a
+# Tests of the demo pictures: the geometry helpers and the numbers behind the pictures (no GL), the command's listing and errors, and a
 # golden image of every demo with EGL and with OSMesa.
 add_executable(test_demo_geometry test_demo_geometry.cpp)
 target_link_libraries(test_demo_geometry PRIVATE glskin_demo GTest::gtest_main)
 gtest_discover_tests(test_demo_geometry DISCOVERY_TIMEOUT 60)
+
+add_executable(test_demo_claims test_demo_claims.cpp)
+target_link_libraries(test_demo_claims PRIVATE glskin_demo GTest::gtest_main)
+gtest_discover_tests(test_demo_claims DISCOVERY_TIMEOUT 60)
 
 if(NOT TARGET glskin)
   return()

@@ -1,0 +1,61 @@
+// What the demo pictures claim, checked on the numbers behind them: the gimbal-lock keys really pass
+// through the lock and are close as rotations; slerp turns at a constant rate and squad passes
+// through every key. No GL.
+#include "demo/orientation_paths.hpp"
+#include "math/euler.hpp"
+#include "math/quaternion.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace glskin::demo {
+namespace {
+
+// Steps of about a degree: quat_angle_between (an acos) loses precision on much smaller ones in float.
+float total_turn(const Orientation& orientation, int steps = 100) {
+  float sum = 0.0f;
+  for (int i = 0; i < steps; ++i)
+    sum += math::quat_angle_between(orientation(static_cast<float>(i) / steps),
+                                    orientation(static_cast<float>(i + 1) / steps));
+  return glm::degrees(sum);
+}
+
+TEST(DemoRotation, GimbalKeysPassThroughTheLockButAreFiftyDegreesApart) {
+  const std::vector<glm::vec3>& keys = gimbal_lock_keys();
+  ASSERT_EQ(keys.size(), 2u);
+  const glm::vec3 middle = 0.5f * (keys[0] + keys[1]);
+  EXPECT_NEAR(glm::degrees(middle.y), 90.0f, 1e-4f);
+  const glm::quat at_middle = euler_interpolation(keys)(0.5f);
+  EXPECT_TRUE(math::euler_from_quat(at_middle, kDemoEulerOrder, 1e-3f).gimbal_lock);
+
+  const std::vector<glm::quat> q = key_quaternions(keys);
+  EXPECT_NEAR(glm::degrees(math::quat_angle_between(q[0], q[1])), 50.0f, 1e-2f);
+  // Slerp turns those 50 degrees; the Euler path goes a long way round.
+  EXPECT_NEAR(total_turn(slerp_interpolation(keys)), 50.0f, 0.5f);
+  EXPECT_GT(total_turn(euler_interpolation(keys)), 250.0f);
+}
+
+TEST(DemoRotation, SlerpTurnsAtAConstantRatePerSegment) {
+  const Orientation slerp = slerp_interpolation(rotation_keys());
+  const float segments = static_cast<float>(rotation_keys().size() - 1);
+  // Within the first segment, equal steps of s are equal angles.
+  const float a = math::quat_angle_between(slerp(0.0f), slerp(0.1f / segments));
+  const float b = math::quat_angle_between(slerp(0.5f / segments), slerp(0.6f / segments));
+  EXPECT_NEAR(a, b, 1e-4f);
+}
+
+TEST(DemoRotation, EveryInterpolationPassesThroughTheKeys) {
+  const std::vector<glm::vec3>& keys = rotation_keys();
+  const std::vector<glm::quat> q = key_quaternions(keys);
+  for (const Orientation& o :
+       {euler_interpolation(keys), slerp_interpolation(keys), squad_interpolation(keys)}) {
+    for (size_t i = 0; i < keys.size(); ++i) {
+      const float s = static_cast<float>(i) / static_cast<float>(keys.size() - 1);
+      EXPECT_LT(glm::degrees(math::quat_angle_between(o(s), q[i])), 0.05f) << "key " << i;
+    }
+  }
+}
+
+}  // namespace
+}  // namespace glskin::demo
