@@ -16,3 +16,9 @@ endif()
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/blend/CMakeLists.txt)
   add_subdirectory(blend)
 endif()
+
+add_executable(bench_load bench_load.cpp)
+target_link_libraries(bench_load PRIVATE glskin_gltf)
+
+add_executable(bench_render bench_render.cpp)
+target_link_libraries(bench_render PRIVATE glskin_gpu glskin_skin glskin_gltf glskin_context)

@@ -38,6 +38,16 @@ bool sampler_ok(const scene::Sampler& s) {
 
 }  // namespace
 
+// The per-frame passes are built twice and picked at load time by the CPU (GCC function multi-versioning,
+// an ifunc): an AVX build, whose three-operand VEX forms of the same SSE operations save the register
+// copies of SSE2 code, and the baseline x86-64 one. Both do the same IEEE operations in the same order
+// (AVX without FMA contracts nothing), so they give the same results.
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && !defined(__SANITIZE_ADDRESS__)
+#define GLSKIN_HOT [[gnu::target_clones("avx", "default")]]
+#else
+#define GLSKIN_HOT
+#endif
+
 Evaluator::Evaluator(const scene::Asset& asset) : asset_(asset) {
   const int node_count = static_cast<int>(asset.nodes.size());
   pose_.local.resize(node_count);
@@ -188,7 +198,7 @@ const Pose& Evaluator::evaluate(int animation, float time) {
   return finish();
 }
 
-void Evaluator::sample_local(int animation, float time) {
+GLSKIN_HOT void Evaluator::sample_local(int animation, float time) {
   if (animation < 0 || animation >= static_cast<int>(asset_.animations.size())) animation = -1;
   if (animation != current_) select(animation);
 
@@ -198,7 +208,11 @@ void Evaluator::sample_local(int animation, float time) {
 
   for (int i = ranges.constant.begin; i < ranges.constant.end; ++i) {
     const ConstantChannel& c = constant_channels_[i];
-    for (int k = 0; k < c.width; ++k) local[c.out + k] = c.value[k];
+    float* out = local + c.out;
+    out[0] = c.value[0];  // width 3 or 4: three always, the fourth for rotations
+    out[1] = c.value[1];
+    out[2] = c.value[2];
+    if (c.width == 4) out[3] = c.value[3];
   }
   // LINEAR, the sampler's rules (sample.hpp): clamp outside the keys, a NaN time reads as the first.
   // Each timeline's interval k and fraction u, or k = -1 and the clamped key.
@@ -299,6 +313,13 @@ void Evaluator::sample_local(int animation, float time) {
     qz = _mm_mul_ps(qz, inv);
     qw = _mm_mul_ps(qw, inv);
     _MM_TRANSPOSE4_PS(qx, qy, qz, qw);
+    if (close == 0xf && (k[0] | k[1] | k[2] | k[3]) >= 0) {  // the usual case: four close keys inside
+      _mm_storeu_ps(local + rotation_channels_[i].out, qx);
+      _mm_storeu_ps(local + rotation_channels_[i + 1].out, qy);
+      _mm_storeu_ps(local + rotation_channels_[i + 2].out, qz);
+      _mm_storeu_ps(local + rotation_channels_[i + 3].out, qw);
+      continue;
+    }
     const __m128 lanes[4] = {qx, qy, qz, qw};
     for (int l = 0; l < 4; ++l) {
       float* out = local + rotation_channels_[i + l].out;
@@ -356,7 +377,7 @@ const Pose& Evaluator::finish() {
   return pose_;
 }
 
-void Evaluator::update_world() {
+GLSKIN_HOT void Evaluator::update_world() {
   glm::mat4* world = pose_.world.data();
   const scene::Transform* local = pose_.local.data();
   for (int n : order_) {
@@ -373,7 +394,7 @@ void Evaluator::update_world() {
   }
 }
 
-void Evaluator::update_palettes() {
+GLSKIN_HOT void Evaluator::update_palettes() {
   static const glm::mat4 kIdentity(1.0f);
   const glm::mat4* world = pose_.world.data();
   for (size_t s = 0; s < skin_joints_.size(); ++s) {
