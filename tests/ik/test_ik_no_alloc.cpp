@@ -69,4 +69,24 @@ TEST(NoAlloc, SolvesAllocateNothingAfterTheFirst) {
   }
 }
 
+TEST(NoAlloc, TwoBoneAllocatesNothing) {
+  Chain chain;
+  chain.nodes = {0, 1, 2};
+  chain.limits.assign(3, JointLimit{});
+  chain.limits[1] = hinge_limit(glm::quat(1, 0, 0, 0), glm::vec3(0, 0, 1), 0.0f, 2.5f);
+  std::vector<scene::Transform> local(3);
+  local[1].translation = local[2].translation = glm::vec3(0.0f, 1.0f, 0.0f);
+  const std::vector<scene::Transform> start = local;
+  Workspace ws;
+  Target t{glm::vec3(0.5f, 1.0f, 0.3f)};
+  t.has_pole = true;
+  t.pole = glm::vec3(0.0f, 0.0f, 4.0f);
+  solve_chain(chain, local, glm::mat4(1.0f), t, Solver::TwoBone, Options{}, ws);
+  local = start;
+  const size_t before = g_allocations;
+  const Result r = solve_chain(chain, local, glm::mat4(1.0f), t, Solver::TwoBone, Options{}, ws);
+  EXPECT_EQ(g_allocations, before);
+  EXPECT_TRUE(r.reached);
+}
+
 }  // namespace

@@ -197,11 +197,11 @@ TEST(Solvers, PoleSwivelsLongerChainsWithoutMovingTheTip) {
   }
 }
 
-// The lecture's (P, α) target: position and orientation of the end effector, by DLS and the
-// pseudo-inverse on 4- and 6-joint chains.
+// The lecture's (P, α) target: position and orientation of the end effector, by each Jacobian method
+// on 3-, 4- and 6-joint chains.
 TEST(Solvers, OrientationTargetsAreReachedByTheJacobianSolvers) {
-  for (Solver s : {Solver::JacobianDls, Solver::JacobianPseudoInverse}) {
-    for (int n : {4, 6}) {
+  for (Solver s : {Solver::JacobianDls, Solver::JacobianPseudoInverse, Solver::JacobianTranspose}) {
+    for (int n : {3, 4, 6}) {
       for (unsigned seed = 1; seed <= 3; ++seed) {
         TestChain c = rig_chain(n, seed);
         const float length = chain_length(c);

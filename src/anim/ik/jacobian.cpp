@@ -15,12 +15,6 @@ glm::vec3 clamp_length(const glm::vec3& v, float max_length) {
   return len > max_length && len > 0.0f ? v * (max_length / len) : v;
 }
 
-// The error the step control compares: position plus weighted orientation, in length units.
-float combined_error(const ChainPose& pose, const Target& target, float orientation_scale) {
-  const Errors e = measure(pose, target);
-  return e.position + orientation_scale * e.angle;
-}
-
 }  // namespace
 
 bool jacobian_step(ChainPose& pose, const Target& target, const Options& o, Solver solver, Workspace& ws,
@@ -113,7 +107,7 @@ bool jacobian_step(ChainPose& pose, const Target& target, const Options& o, Solv
   // world rotation vector.
   const float limit_scale = largest > o.max_joint_step ? o.max_joint_step / largest : 1.0f;
 
-  const float before = combined_error(pose, target, k);
+  const float before = task_error(measure(pose, target), k);
   for (int j = 0; j < n; ++j) ws.saved[j] = pose.rotation(j);
   for (int attempt = 0; attempt < 6; ++attempt) {
     const float s = step_scale * limit_scale;
@@ -131,7 +125,7 @@ bool jacobian_step(ChainPose& pose, const Target& target, const Options& o, Solv
       if (angle > 0.0f) pose.rotate(j, axis_angle(w / angle, angle));
     }
     pose.forward(0);
-    if (combined_error(pose, target, k) < before) {
+    if (task_error(measure(pose, target), k) < before) {
       step_scale = std::min(1.0f, 2.0f * step_scale);
       return true;
     }

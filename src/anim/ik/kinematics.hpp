@@ -7,6 +7,8 @@
 #include <glm/glm.hpp>
 #include <glm/gtc/quaternion.hpp>
 
+#include <cmath>
+
 namespace glskin::anim::ik::detail {
 
 // A view of a chain inside a pose: local rotations in, world matrices out (in the workspace).
@@ -52,6 +54,11 @@ struct Errors {
   float angle = 0.0f;
 };
 Errors measure(const ChainPose& pose, const Target& target);
+// |e| for e = (ΔP, k Δα): the norm the Jacobian methods reduce (the transpose step descends on it, so
+// the step control and the stall rule must compare this, not |ΔP| + k |Δα|).
+inline float task_error(const Errors& e, float orientation_scale) {
+  return std::sqrt(e.position * e.position + orientation_scale * orientation_scale * e.angle * e.angle);
+}
 
 // The shortest rotation taking direction a to direction b (both non-zero); a half turn about an axis
 // perpendicular to a (or about `preferred_axis` when it is) when they are opposite.

@@ -185,7 +185,7 @@ Result solve_chain(const Chain& chain, std::vector<scene::Transform>& local,
     detail::unbend_singularity(pose, target, tol);
     if (use_pole) detail::swivel_to_pole(pose, target, tol);
     Errors e = detail::measure(pose, target);
-    float window_best = e.position + orientation_scale * e.angle;
+    float window_best = detail::task_error(e, orientation_scale);
     int since_best = 0;
     float step_scale = 1.0f;
     while (!done(e) && r.iterations < o.max_iterations) {
@@ -204,7 +204,7 @@ Result solve_chain(const Chain& chain, std::vector<scene::Transform>& local,
       // Stall rule: the best error has not shrunk by the fraction stall_tolerance (or by float
       // resolution) in stall_iterations steps. Relative, so slow linear convergence (the transpose
       // method) is not mistaken for a stall, while an unreachable target's constant error is.
-      const float now = e.position + orientation_scale * e.angle;
+      const float now = detail::task_error(e, orientation_scale);
       if (now < window_best * (1.0f - o.stall_tolerance) - 1e-7f * pose.scale()) {
         window_best = now;
         since_best = 0;
