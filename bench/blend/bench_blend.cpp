@@ -5,6 +5,7 @@
 #include "anim/blend/blend_evaluator.hpp"
 #include "anim/blend/finish_pose.hpp"
 #include "anim/blend/local_sampler.hpp"
+#include "anim/evaluator.hpp"
 #include "scene/hierarchy.hpp"
 
 #include <benchmark/benchmark.h>
@@ -109,6 +110,21 @@ void BM_SampleLocalPose(benchmark::State& state) {
 }
 BENCHMARK(BM_SampleLocalPose);
 
+// The Evaluator's sampling half on the same clip, for comparison with LocalSampler.
+void BM_EvaluatorSampleLocal(benchmark::State& state) {
+  anim::Evaluator ev(rig());
+  float t = 0.0f;
+  for (auto _ : state) {
+    ev.sample_local(0, t);
+    t += 1.0f / 60.0f;
+    if (t > rig().animations[0].duration) t = 0.0f;
+    benchmark::DoNotOptimize(ev.pose().local.data());
+  }
+  state.counters["per_joint"] = benchmark::Counter(
+      kJoints, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+}
+BENCHMARK(BM_EvaluatorSampleLocal);
+
 void BM_FinishPose(benchmark::State& state) {
   anim::LocalSampler s(rig(), 0);
   std::vector<scene::Transform> local;
@@ -123,6 +139,18 @@ void BM_FinishPose(benchmark::State& state) {
       kJoints, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
 }
 BENCHMARK(BM_FinishPose);
+
+// The Evaluator's own world/palette pass on the same local pose, for comparison with finish_pose.
+void BM_EvaluatorFinishFrom(benchmark::State& state) {
+  anim::LocalSampler s(rig(), 0);
+  std::vector<scene::Transform> local;
+  s.sample(0.3f, local);
+  anim::Evaluator ev(rig());
+  for (auto _ : state) benchmark::DoNotOptimize(ev.finish_from(local).palettes[0].data());
+  state.counters["per_joint"] = benchmark::Counter(
+      kJoints, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+}
+BENCHMARK(BM_EvaluatorFinishFrom);
 
 // A whole frame as the CLI runs it: a synced cross-fade with root motion, sampling, blend, world,
 // palettes.

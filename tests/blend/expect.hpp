@@ -35,6 +35,11 @@ inline void expect_rotation(const glm::quat& got, const glm::quat& want, float e
       << want.x << ", " << want.y << ", " << want.z << ")";
 }
 
+inline void expect_matrix(const glm::mat4& got, const glm::mat4& want, float eps = 2e-6f) {
+  for (int c = 0; c < 4; ++c)
+    for (int r = 0; r < 4; ++r) EXPECT_NEAR(got[c][r], want[c][r], eps) << "column " << c << " row " << r;
+}
+
 inline void expect_same(const glskin::scene::Transform& a, const glskin::scene::Transform& b) {
   EXPECT_EQ(a.translation, b.translation);
   EXPECT_EQ(a.rotation, b.rotation);

@@ -134,8 +134,9 @@ TEST(BlendEvaluator, APlainClipIsTheEvaluatorsPose) {
   for (float t : {0.1f, 0.45f}) {  // within the first loop: the Evaluator clamps, we loop
     const anim::Pose& got = ev.evaluate(t);
     const anim::Pose& want = reference.evaluate(kRun, t);
-    for (int n = 0; n < kNodeCount; ++n) EXPECT_EQ(got.world[n], want.world[n]);
-    EXPECT_EQ(got.palettes, want.palettes);
+    for (int n = 0; n < kNodeCount; ++n) expect_matrix(got.world[n], want.world[n]);
+    for (size_t j = 0; j < want.palettes[0].size(); ++j)
+      expect_matrix(got.palettes[0][j], want.palettes[0][j]);
   }
   // Past the end it loops.
   const anim::Pose& looped = ev.evaluate(0.1f + 2 * kRunDuration);
@@ -151,7 +152,7 @@ TEST(BlendEvaluator, BlendOneZeroIsTheFirstClip) {
   anim::Evaluator reference(asset);
   const anim::Pose& got = ev.evaluate(0.3f);
   const anim::Pose& want = reference.evaluate(kWalk, 0.3f);
-  for (int n = 0; n < kNodeCount; ++n) EXPECT_EQ(got.world[n], want.world[n]);
+  for (int n = 0; n < kNodeCount; ++n) expect_matrix(got.world[n], want.world[n]);
 }
 
 TEST(BlendEvaluator, SyncedBlendSharesThePhase) {

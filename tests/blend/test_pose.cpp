@@ -18,6 +18,8 @@ using namespace glskin;
 using namespace blend_test;
 using Pose = std::vector<scene::Transform>;
 
+constexpr float kSlerpTolerance = 5e-5f;  // anim::sample's documented 3.3e-5 rad, with room
+
 Pose sampled(const scene::Asset& asset, int clip, float t) {
   anim::LocalSampler s(asset, clip);
   Pose out;
@@ -37,9 +39,10 @@ TEST(LocalSampler, WalkAtHalfTimeByHand) {
   expect_vec(p[kHips].translation, {0, kHipHeight, 0.5f * kWalkStride});
   EXPECT_NEAR(x_angle(p[kLegL].rotation), 0.0f, 1e-6f);
   // t = 0.3 is 0.2 of the way from key 1 (0.25 s, 30°) to key 2 (0.5 s, 0°): slerp about X → 24°.
+  // anim::sample approximates slerp within 3.3e-5 rad (sample.hpp, interpolate_rotation).
   const Pose q = sampled(asset, kWalk, 0.3f * kWalkDuration);
-  EXPECT_NEAR(x_angle(q[kLegL].rotation), deg(24.0f), 1e-5f);
-  EXPECT_NEAR(x_angle(q[kLegR].rotation), deg(-24.0f), 1e-5f);
+  EXPECT_NEAR(x_angle(q[kLegL].rotation), deg(24.0f), kSlerpTolerance);
+  EXPECT_NEAR(x_angle(q[kLegR].rotation), deg(-24.0f), kSlerpTolerance);
   // Nodes the walk does not animate keep their rest TRS exactly.
   expect_same(p[kSpine], asset.nodes[kSpine].rest);
   expect_same(p[kShoulder], asset.nodes[kShoulder].rest);
@@ -89,8 +92,8 @@ TEST(Blend, WeightsAreNormalized) {
   // (cos a/2, sin a/2) and (cos b/2, sin b/2) with weights ¼, ¾ is about X by
   // 2·atan2(¼ sin a/2 + ¾ sin b/2, ¼ cos a/2 + ¾ cos b/2).
   const float a = x_angle(walk[kLegL].rotation), b = x_angle(run[kLegL].rotation);
-  EXPECT_NEAR(a, deg(24), 1e-5f);  // walk at 0.3 s (see WalkAtHalfTimeByHand)
-  EXPECT_NEAR(b, 0.0f, 1e-5f);     // run at half its 0.6 s loop: the 0° key
+  EXPECT_NEAR(a, deg(24), kSlerpTolerance);  // walk at 0.3 s (see WalkAtHalfTimeByHand)
+  EXPECT_NEAR(b, 0.0f, 1e-5f);               // run at half its 0.6 s loop: the 0° key
   const float want_angle = 2.0f * std::atan2(0.25f * std::sin(a / 2) + 0.75f * std::sin(b / 2),
                                              0.25f * std::cos(a / 2) + 0.75f * std::cos(b / 2));
   EXPECT_NEAR(x_angle(out[kLegL].rotation), want_angle, 1e-5f);
@@ -220,10 +223,11 @@ TEST(FinishPose, MatchesTheEvaluatorOnAPlainClip) {
       const anim::Pose& want = ev.evaluate(clip, t);
       anim::Pose got;
       anim::finish_pose(asset, sampled(asset, clip, t), got);
-      for (int n = 0; n < kNodeCount; ++n)
-        EXPECT_EQ(got.world[n], want.world[n]) << clip << " " << t << " " << n;
+      // The Evaluator has its own (SIMD) sampling and products: equal to a few ulps, not bit for bit.
+      for (int n = 0; n < kNodeCount; ++n) expect_matrix(got.world[n], want.world[n]);
       ASSERT_EQ(got.palettes.size(), 1u);
-      for (size_t j = 0; j < want.palettes[0].size(); ++j) EXPECT_EQ(got.palettes[0][j], want.palettes[0][j]);
+      for (size_t j = 0; j < want.palettes[0].size(); ++j)
+        expect_matrix(got.palettes[0][j], want.palettes[0][j]);
       EXPECT_EQ(got.morph_weights.size(), want.morph_weights.size());
     }
 }

@@ -1,20 +1,21 @@
 // One clip sampled into a local pose: a scene::Transform per node.
 #pragma once
 
+#include "anim/evaluator.hpp"
 #include "scene/asset.hpp"
 
 #include <vector>
 
 namespace glskin::anim {
 
-// Samples one animation of an asset into local TRS, with a key cursor per channel so that forward
-// playback finds its key interval without a search (anim::sample with a cursor). Each layer of a
-// blend owns one: two layers reading one clip at different times would otherwise thrash the cursors.
+// Samples one animation of an asset into local TRS. It runs the anim engineer's Evaluator::sample_local
+// (inline LINEAR paths, SIMD rotations, a key cursor per channel, so forward playback finds its key
+// interval without a search) and copies the local pose out. Each layer of a blend owns one: two
+// layers reading one clip at different times would otherwise thrash the cursors.
 //
 // The asset must outlive the sampler and not change. Everything is allocated in the constructor;
-// set_clip() and sample() allocate nothing (sample() sizes `out` on its first use only). Channels the
-// Evaluator would skip (node or sampler out of range, wrong component count, too few values) are
-// skipped here too; `weights` channels are not part of a local pose and are ignored.
+// set_clip() and sample() allocate nothing (sample() sizes `out` on its first use only). Malformed
+// channels are skipped as the Evaluator skips them; `weights` channels are not part of a local pose.
 class LocalSampler {
  public:
   explicit LocalSampler(const scene::Asset& asset, int clip = -1);
@@ -31,16 +32,9 @@ class LocalSampler {
   const std::vector<scene::Transform>& rest() const { return rest_; }
 
  private:
-  struct Channel {
-    const scene::Sampler* sampler;
-    int node;
-    scene::TargetPath path;
-  };
-
   const scene::Asset& asset_;
+  Evaluator evaluator_;
   std::vector<scene::Transform> rest_;
-  std::vector<Channel> channels_;  // the current clip's valid TRS channels
-  std::vector<int> cursors_;       // one per channel
   int clip_ = -1;
 };
 
