@@ -24,8 +24,8 @@ constexpr float kDuration = 12.0f;  // seconds for one lap (Demo::duration)
 constexpr int kRibbonSamples = 600;
 constexpr int kFrameMarks = 12;  // T/N/B axes at this many equally spaced places
 constexpr float kRibbonHalfWidth = 0.17f;
-constexpr float kAxisLength = 0.42f;
-constexpr float kPlaneScale = 0.9f;
+constexpr float kAxisLength = 0.5f;
+constexpr float kPlaneScale = 1.05f;
 const glm::vec2 kCell(6.4f, 5.9f);
 constexpr float kGraphHeight = 1.3f;
 const glm::vec3 kRibbonFront = rgb(0xf2c14e);  // the binormal side, warm
@@ -71,11 +71,11 @@ void add_flight(DemoScene& scene, const anim::path::PathAnimation& flight, const
 
   for (int i = 0; i < kFrameMarks; ++i) {
     const float t = kDuration * static_cast<float>(i) / static_cast<float>(kFrameMarks);
-    add_axes(scene, world, flight.frame_at(t), kAxisLength, 0.018f);
+    add_axes(scene, world, flight.frame_at(t), kAxisLength, 0.024f);
   }
   const anim::path::Frame now = flight.frame_at(time);
   add_plane(scene, world, now, kPlaneScale, colors::kObject);
-  add_axes(scene, world, now, 1.4f * kAxisLength, 0.026f);
+  add_axes(scene, world, now, 1.3f * kAxisLength, 0.032f);
 }
 
 // A strip under both knots: the Frenet normal's angle about T measured from the RMF normal, over the
