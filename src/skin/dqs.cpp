@@ -3,6 +3,10 @@
 #include <algorithm>
 #include <cmath>
 
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
 namespace glskin::skin {
 
 namespace {
@@ -34,6 +38,30 @@ struct Scratch {
   std::vector<uint8_t> rigid;
 };
 
+#if defined(__SSE2__)
+inline __m128 cross3(__m128 a,
+                     __m128 b) {  // (a.y b.z − b.y a.z, a.z b.x − b.z a.x, a.x b.y − b.x a.y), lane 3 0
+  const __m128 a_yzx = _mm_shuffle_ps(a, a, _MM_SHUFFLE(3, 0, 2, 1));
+  const __m128 b_zxy = _mm_shuffle_ps(b, b, _MM_SHUFFLE(3, 1, 0, 2));
+  const __m128 b_yzx = _mm_shuffle_ps(b, b, _MM_SHUFFLE(3, 0, 2, 1));
+  const __m128 a_zxy = _mm_shuffle_ps(a, a, _MM_SHUFFLE(3, 1, 0, 2));
+  return _mm_sub_ps(_mm_mul_ps(a_yzx, b_zxy), _mm_mul_ps(b_yzx, a_zxy));
+}
+inline float dot3(__m128 a, __m128 b) {
+  const __m128 m = _mm_mul_ps(a, b);
+  return _mm_cvtss_f32(_mm_add_ss(_mm_add_ss(m, _mm_shuffle_ps(m, m, _MM_SHUFFLE(1, 1, 1, 1))),
+                                  _mm_shuffle_ps(m, m, _MM_SHUFFLE(2, 2, 2, 2))));
+}
+inline float dot4(__m128 a, __m128 b) {
+  const __m128 m = _mm_mul_ps(a, b);
+  return dot3(a, b) + _mm_cvtss_f32(_mm_shuffle_ps(m, m, _MM_SHUFFLE(3, 3, 3, 3)));
+}
+inline void store3(float* out, __m128 v) {
+  _mm_storel_pi(reinterpret_cast<__m64*>(out), v);
+  _mm_store_ss(out + 2, _mm_shuffle_ps(v, v, _MM_SHUFFLE(2, 2, 2, 2)));
+}
+#endif
+
 }  // namespace
 
 bool is_rigid(const glm::mat4& m) {
@@ -55,6 +83,10 @@ void dual_quat_palette(const std::vector<glm::mat4>& palette, std::vector<math::
   }
 }
 
+// Built for AVX and for baseline x86-64, picked by the CPU at load time (as skin_primitive).
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && !defined(__SANITIZE_ADDRESS__)
+[[gnu::target_clones("avx", "default")]]
+#endif
 void skin_primitive_dqs(const scene::Primitive& prim, const std::vector<glm::mat4>& palette,
                         const std::vector<float>& morph_weights, std::vector<glm::vec3>& positions,
                         std::vector<glm::vec3>* normals) {
@@ -113,6 +145,55 @@ void skin_primitive_dqs(const scene::Primitive& prim, const std::vector<glm::mat
       continue;
     }
 
+#if defined(__SSE2__)
+    // The same steps with one register per quaternion (lane 3 of the vec3 values unused).
+    __m128 real = _mm_setzero_ps(), dual = _mm_setzero_ps(), pivot = _mm_setzero_ps();
+    bool have_pivot = false;
+    for (int s = 0; s < in.sets; ++s)
+      for (int i = 0; i < 4; ++i) {
+        const uint16_t j = (*in.joints[s])[i];
+        float w = (*in.weights[s])[i];
+        if (w == 0.0f || j >= joint_count) continue;
+        const __m128 r = _mm_loadu_ps(&scratch.dq[j].real.x);  // glm::quat holds x y z w
+        if (!have_pivot) {
+          pivot = r;
+          have_pivot = true;
+        } else if (dot4(r, pivot) < 0.0f) {
+          w = -w;
+        }
+        const __m128 ww = _mm_set1_ps(w);
+        real = _mm_add_ps(real, _mm_mul_ps(ww, r));
+        dual = _mm_add_ps(dual, _mm_mul_ps(ww, _mm_loadu_ps(&scratch.dq[j].dual.x)));
+      }
+    const float len = std::sqrt(dot4(real, real));
+    if (len == 0.0f) {  // no valid influence: like LBS's zero matrix, the origin
+      positions[v] = glm::vec3(0.0f);
+      if (with_normals) (*normals)[v] = glm::vec3(0.0f);
+      continue;
+    }
+    const __m128 inv_len = _mm_set1_ps(len);
+    real = _mm_div_ps(real, inv_len);
+    dual = _mm_div_ps(dual, inv_len);
+    // Rotation by the unit quaternion (r, w): v' = v + 2 r × (r × v + w v); translation
+    // t = 2 (w_r d − w_d r + r × d), the vector part of 2 q_d q̄_r (Kavan et al. 2008, Algorithm 1).
+    const __m128 rw = _mm_shuffle_ps(real, real, _MM_SHUFFLE(3, 3, 3, 3));
+    const __m128 dw = _mm_shuffle_ps(dual, dual, _MM_SHUFFLE(3, 3, 3, 3));
+    const __m128 two = _mm_set1_ps(2.0f);
+    const __m128 t = _mm_mul_ps(
+        two, _mm_add_ps(_mm_sub_ps(_mm_mul_ps(rw, dual), _mm_mul_ps(dw, real)), cross3(real, dual)));
+    const __m128 pp = _mm_set_ps(0.0f, p.z, p.y, p.x);
+    const __m128 moved = _mm_add_ps(
+        _mm_add_ps(pp, _mm_mul_ps(two, cross3(real, _mm_add_ps(cross3(real, pp), _mm_mul_ps(rw, pp))))), t);
+    store3(&positions[v].x, moved);
+    if (with_normals) {
+      const __m128 nn = _mm_set_ps(0.0f, n.z, n.y, n.x);
+      __m128 rn =
+          _mm_add_ps(nn, _mm_mul_ps(two, cross3(real, _mm_add_ps(cross3(real, nn), _mm_mul_ps(rw, nn)))));
+      const float nl = std::sqrt(dot3(rn, rn));
+      if (nl > 0.0f) rn = _mm_div_ps(rn, _mm_set1_ps(nl));
+      store3(&(*normals)[v].x, rn);
+    }
+#else
     glm::vec4 real(0.0f), dual(0.0f), pivot(0.0f);
     bool have_pivot = false;
     for (int s = 0; s < in.sets; ++s)
@@ -148,6 +229,7 @@ void skin_primitive_dqs(const scene::Primitive& prim, const std::vector<glm::mat
       const float nl = glm::length(rn);
       (*normals)[v] = nl > 0.0f ? rn / nl : rn;
     }
+#endif
   }
 }
 
