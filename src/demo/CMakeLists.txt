@@ -8,6 +8,7 @@ add_library(glskin_demo STATIC
   layout.cpp
   palette.cpp
   orientation_paths.cpp
+  speed_timing.cpp
   demo_curves.cpp
   demo_speed.cpp
   demo_path_frames.cpp

@@ -7,9 +7,7 @@
 #include "demo/geometry.hpp"
 #include "demo/layout.hpp"
 #include "demo/palette.hpp"
-#include "math/arc_length.hpp"
-#include "math/easing.hpp"
-#include "math/hermite.hpp"
+#include "demo/speed_timing.hpp"
 
 #include <cstdio>
 #include <vector>
@@ -21,27 +19,17 @@ constexpr int kMarkers = 21;  // t = 0, 0.05, ..., 1
 constexpr float kRowHeight = 1.55f;
 constexpr float kCurveRadius = 0.022f;
 constexpr float kMarkerRadius = 0.085f;
-// Ease in over the first 30 %, cruise, ease out over the last 30 % of the time.
-constexpr float kEaseIn = 0.3f, kEaseOut = 0.7f;
 // The distance-time graphs right of the rows.
 constexpr float kGraphLeft = 8.85f;
 constexpr float kGraphSize = 1.2f;
-
-// Short key intervals on the left, long ones on the right.
-const std::vector<glm::vec3> kKeys = {
-    {0.0f, 0.0f, 0.0f},  {0.45f, 0.35f, 0.0f}, {0.9f, 0.05f, 0.0f},
-    {1.5f, -0.3f, 0.0f}, {4.2f, 0.35f, 0.0f},  {8.0f, -0.1f, 0.0f},
-};
+constexpr Timing kRows[3] = {Timing::kRawParameter, Timing::kArcLength, Timing::kEased};
 
 }  // namespace
 
 void build_speed(float, float aspect, DemoScene& scene) {
   set_demo_lighting(scene);
-  const std::vector<math::KeyTangents> tangents = math::symmetric_tangents(math::catmull_rom_tangents(kKeys));
-  const math::Curve curve = math::hermite_spline_curve(kKeys, tangents);
-  const math::ArcLengthTable table(curve, 128);
-  const math::VelocityCurve velocity(kEaseIn, kEaseOut);
-
+  const SpeedTiming timing;
+  const math::Curve& curve = timing.curve();
   const glm::vec3 colors_by_row[3] = {colors::kBezier, colors::kCatmullRom, colors::kHermite};
   const std::vector<glm::vec3> polyline = math::sample_polyline(curve, 300);
   for (int row = 0; row < 3; ++row) {
@@ -51,11 +39,9 @@ void build_speed(float, float aspect, DemoScene& scene) {
     for (glm::vec3& p : line) p += shift;
     add_polyline(scene, line, kCurveRadius, colors::kPolygon);
 
-    const auto parameter = [&](float t) {
-      if (row == 0) return curve.u_begin + t * (curve.u_end - curve.u_begin);  // raw parameter, u = t · u_end
-      if (row == 1) return table.parameter_at(t * table.length());             // u(s), s = t · L
-      return table.parameter_at_time(t, velocity);                             // u(V(t) · L)
-    };
+    const Timing row_timing = kRows[row];
+    const auto parameter = [&](float t) { return timing.parameter(row_timing, t); };
+    const auto distance = [&](float t) { return timing.distance_fraction(row_timing, t); };
     std::vector<glm::vec3> markers;
     for (int i = 0; i < kMarkers; ++i)
       markers.push_back(curve.position(parameter(static_cast<float>(i) / static_cast<float>(kMarkers - 1))) +
@@ -73,12 +59,11 @@ void build_speed(float, float aspect, DemoScene& scene) {
     std::vector<glm::vec3> graph, dots;
     for (int i = 0; i <= 100; ++i) {
       const float t = static_cast<float>(i) / 100.0f;
-      graph.push_back(to_graph(t, static_cast<float>(table.arc_length(parameter(t)) / table.length())));
+      graph.push_back(to_graph(t, distance(t)));
     }
     for (int i = 0; i < kMarkers; ++i) {
       const float t = static_cast<float>(i) / static_cast<float>(kMarkers - 1);
-      dots.push_back(to_graph(t, static_cast<float>(table.arc_length(parameter(t)) / table.length())) +
-                     glm::vec3(0, 0, 0.03f));
+      dots.push_back(to_graph(t, distance(t)) + glm::vec3(0, 0, 0.03f));
     }
     add_polyline(scene, graph, 0.018f, mix_color(colors_by_row[row], colors::kPolygon, 0.5f));
     add_markers(scene, dots, 0.04f, colors_by_row[row]);
@@ -99,7 +84,7 @@ void build_speed(float, float aspect, DemoScene& scene) {
   std::snprintf(line, sizeof line,
                 "bottom, magenta: velocity curve, ease in until t = %.1f, ease out after t = %.1f "
                 "(bunched at both ends)",
-                kEaseIn, kEaseOut);
+                SpeedTiming::kEaseIn, SpeedTiming::kEaseOut);
   scene.add_legend(line);
   scene.add_legend(
       "large light markers: t = 0 (left) and t = 1 (right); the keys: x = 0, 0.45, 0.9, 1.5, 4.2, 8");

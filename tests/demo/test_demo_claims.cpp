@@ -1,7 +1,8 @@
 // What the demo pictures claim, checked on the numbers behind them: the gimbal-lock keys really pass
 // through the lock and are close as rotations; slerp turns at a constant rate and squad passes
-// through every key. No GL.
+// through every key; the speed rows space their markers as their legend says. No GL.
 #include "demo/orientation_paths.hpp"
+#include "demo/speed_timing.hpp"
 #include "math/euler.hpp"
 #include "math/quaternion.hpp"
 
@@ -55,6 +56,38 @@ TEST(DemoRotation, EveryInterpolationPassesThroughTheKeys) {
       EXPECT_LT(glm::degrees(math::quat_angle_between(o(s), q[i])), 0.05f) << "key " << i;
     }
   }
+}
+
+// Arc length between the markers at t = i / 20 and (i + 1) / 20, as fractions of the whole length.
+std::vector<float> marker_gaps(const SpeedTiming& timing, Timing which) {
+  std::vector<float> gaps;
+  for (int i = 0; i < 20; ++i)
+    gaps.push_back(timing.distance_fraction(which, static_cast<float>(i + 1) / 20.0f) -
+                   timing.distance_fraction(which, static_cast<float>(i) / 20.0f));
+  return gaps;
+}
+
+TEST(DemoSpeed, ArcLengthRowIsEvenlySpaced) {
+  const SpeedTiming timing;
+  for (float gap : marker_gaps(timing, Timing::kArcLength)) EXPECT_NEAR(gap, 0.05f, 1e-4f);
+}
+
+TEST(DemoSpeed, RawRowBunchesWhereTheKeysAreClose) {
+  const SpeedTiming timing;
+  const std::vector<float> gaps = marker_gaps(timing, Timing::kRawParameter);
+  // The first key interval is much shorter than the last, and takes as much time.
+  EXPECT_GT(gaps.back(), 4.0f * gaps.front());
+  EXPECT_NEAR(timing.distance_fraction(Timing::kRawParameter, 1.0f), 1.0f, 1e-5f);
+}
+
+TEST(DemoSpeed, EasedRowBunchesAtBothEnds) {
+  const SpeedTiming timing;
+  const std::vector<float> gaps = marker_gaps(timing, Timing::kEased);
+  const float middle = gaps[10];
+  EXPECT_LT(gaps.front(), 0.3f * middle);
+  EXPECT_LT(gaps.back(), 0.3f * middle);
+  // Cruising: constant speed between the ease-in and ease-out times.
+  EXPECT_NEAR(gaps[8], gaps[11], 1e-4f);
 }
 
 }  // namespace
