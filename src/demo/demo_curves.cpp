@@ -60,8 +60,14 @@ void build_curves(float, float aspect, DemoScene& scene) {
     add_polyline(scene, math::sample_polyline(math::bspline_curve(points), kSamples), kCurveRadius,
                  colors::kBSpline);
     const math::CubicBezierSpline bezier = math::bspline_to_bezier(points);
-    std::vector<glm::vec3> joins;
-    for (size_t i = 0; i < bezier.points.size(); i += 3) joins.push_back(bezier.points[i]);
+    std::vector<glm::vec3> joins, inner;
+    for (size_t i = 0; i < bezier.points.size(); ++i)
+      (i % 3 == 0 ? joins : inner).push_back(bezier.points[i]);
+    // The A-frame: the Bezier polygon (thirds points on the legs, joins between them) as 1-px lines.
+    for (size_t i = 0; i + 1 < bezier.points.size(); ++i)
+      scene.add_line(bezier.points[i] + glm::vec3(0, 0, 0.06f), bezier.points[i + 1] + glm::vec3(0, 0, 0.06f),
+                     mix_color(colors::kBSpline, colors::kPolygon, 0.4f));
+    add_markers(scene, inner, 0.45f * kPointRadius, mix_color(colors::kBSpline, colors::kPolygon, 0.4f));
     add_markers(scene, joins, 0.8f * kPointRadius, mix_color(colors::kBSpline, glm::vec3(0.0f), 0.55f));
   }
   // Hermite segments through every point with Kochanek-Bartels tangents (tension 0.4: shorter than
@@ -93,7 +99,9 @@ void build_curves(float, float aspect, DemoScene& scene) {
 
   scene.camera = camera_for_rect({0.0f, -2.0f * kCell.y}, {2.0f * kCell.x, 0.0f}, aspect, 0.01f);
   scene.add_legend("top left, orange:     Bezier curve of degree 6 (touches only the end points)");
-  scene.add_legend("top right, green:     uniform cubic B-spline (C2); dark dots: joins of its Bezier form");
+  scene.add_legend(
+      "top right, green:     uniform cubic B-spline (C2); thin: its Bezier form by the A-frame, dark dots "
+      "the joins");
   scene.add_legend(
       "bottom left, magenta: Hermite spline, Kochanek-Bartels tangents (tension 0.4), yellow arrows: "
       "tangents m/2");
