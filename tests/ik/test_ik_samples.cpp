@@ -118,4 +118,23 @@ TEST_F(RiggedFigure, SolvePoseOnTheEvaluatorsPose) {
   }
 }
 
+// The wiring `glskin render --ik-chain` uses: sample the clip, world pass, IK on the evaluator's own
+// pose, then finish() rebuilds world matrices and palettes from the edited local pose: the evaluator's
+// world matrix of the tip is at the target.
+TEST_F(RiggedFigure, EvaluatorFinishSeesTheSolvedPose) {
+  Chain chain;
+  ASSERT_EQ(find_chain(asset, "arm_joint_R_1", "arm_joint_R_3", chain), "");
+  const TestChain c = posed(chain, 0.7f);
+  const glm::vec3 target = reachable_target(c, 55);
+  anim::Evaluator evaluator(asset);
+  evaluator.sample_local(0, 0.7f);
+  evaluator.update_world();
+  Workspace ws;
+  const Result r =
+      solve_pose(chain, evaluator.mutable_pose(), Target{target}, Solver::TwoBone, Options{}, ws);
+  EXPECT_TRUE(r.reached);
+  const anim::Pose& pose = evaluator.finish();
+  EXPECT_LE(glm::length(glm::vec3(pose.world[chain.nodes.back()][3]) - target), 1e-4f * chain_length(c));
+}
+
 }  // namespace
