@@ -6,6 +6,7 @@ add_executable(glskin
   model_options.cpp
   output_pattern.cpp
   camera_option.cpp
+  pose_source.cpp
   headless.cpp
   json_writer.cpp
   cmd_info.cpp
@@ -16,4 +17,4 @@ add_executable(glskin
   cmd_view.cpp
 )
 target_compile_definitions(glskin PRIVATE GLSKIN_VERSION="${PROJECT_VERSION}")
-target_link_libraries(glskin PRIVATE glskin_gltf glskin_anim glskin_skin glskin_gpu glskin_context glskin_image glskin_viewer glskin_demo)
+target_link_libraries(glskin PRIVATE glskin_gltf glskin_anim glskin_anim_blend glskin_anim_ik glskin_skin glskin_gpu glskin_context glskin_image glskin_viewer glskin_demo)

@@ -6,14 +6,32 @@
 #include <glm/glm.hpp>
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <vector>
 
 namespace glskin::app {
 
+namespace {
+
+bool bounds_of(const scene::Asset& asset, int scene, int animation, PoseSource& poses,
+               const std::vector<float>& times, glm::vec3& lo, glm::vec3& hi) {
+  if (!poses.blends() && !poses.uses_ik()) return skin::animated_bounds(asset, scene, animation, 64, lo, hi);
+  lo = glm::vec3(std::numeric_limits<float>::infinity());
+  hi = -lo;
+  bool any = false;
+  constexpr size_t kSamples = 64;
+  const size_t step = std::max<size_t>(1, times.size() / kSamples);
+  for (size_t i = 0; i < times.size(); i += step) any |= skin::extend_bounds(asset, scene, poses.evaluate(times[i]), lo, hi);
+  return any;
+}
+
+}  // namespace
+
 std::string camera_from_option(const std::string& text, const scene::Asset& asset, int scene, int animation,
-                               float aspect, gpu::Camera& camera) {
+                               PoseSource& poses, const std::vector<float>& times, float aspect,
+                               gpu::Camera& camera) {
   glm::vec3 lo(0.0f), hi(0.0f);
-  if (!skin::animated_bounds(asset, scene, animation, 64, lo, hi)) lo = hi = glm::vec3(0.0f);
+  if (!bounds_of(asset, scene, animation, poses, times, lo, hi)) lo = hi = glm::vec3(0.0f);
   if (text.empty() || text == "auto") {
     camera = gpu::frame_bounds(lo, hi, aspect);
     return {};

@@ -1,10 +1,10 @@
 // glskin pose: the CPU evaluation as JSON (world matrices, skinned positions), so an independent
 // implementation can be compared with glskin on the same file and times.
-#include "anim/evaluator.hpp"
 #include "app/cli.hpp"
 #include "app/commands.hpp"
 #include "app/json_writer.hpp"
 #include "app/model_options.hpp"
+#include "app/pose_source.hpp"
 #include "scene/hierarchy.hpp"
 #include "skin/lbs.hpp"
 
@@ -17,7 +17,8 @@
 namespace glskin::app {
 namespace {
 
-const CommandSpec kSpec = {
+CommandSpec make_spec() {
+  CommandSpec spec = {
     "pose",
     "MODEL [options]",
     "Evaluates a model's animation on the CPU at the given times and prints JSON:\n"
@@ -36,6 +37,11 @@ const CommandSpec kSpec = {
     },
     1,
     1};
+  for (OptionSpec& o : pose_source_options()) spec.options.push_back(o);
+  return spec;
+}
+
+const CommandSpec kSpec = make_spec();
 
 void write_vec3s(JsonWriter& json, const std::vector<glm::vec3>& v) {
   json.begin_array();
@@ -72,6 +78,9 @@ int run_pose(const Args& args) {
   if (std::string e = select_scene(asset, opt.value_or("scene", ""), scene); !e.empty())
     return fail_usage("pose", path + ": " + e);
 
+  PoseSource poses;
+  if (std::string e = poses.init(asset, animation, opt); !e.empty()) return fail_usage("pose", e);
+
   std::FILE* out = stdout;
   std::unique_ptr<std::FILE, int (*)(std::FILE*)> file(nullptr, std::fclose);
   if (!output.empty()) {
@@ -84,7 +93,6 @@ int run_pose(const Args& args) {
   std::vector<char> shown(asset.nodes.size(), 0);
   for (int n : in_scene) shown[n] = 1;
 
-  anim::Evaluator evaluator(asset);
   std::vector<glm::vec3> positions, normals;
   const bool with_normals = opt.has("normals");
   JsonWriter json(out);
@@ -106,7 +114,7 @@ int run_pose(const Args& args) {
   json.key("frames");
   json.begin_array();
   for (float t : times) {
-    const anim::Pose& pose = evaluator.evaluate(animation, t);
+    const anim::Pose& pose = poses.evaluate(t);
     json.begin_object();
     json.key("time");
     json.value(t);

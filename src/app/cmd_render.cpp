@@ -1,11 +1,11 @@
 // glskin render: animation frames headless to PNG, plus a contact sheet of them.
-#include "anim/evaluator.hpp"
 #include "app/camera_option.hpp"
 #include "app/cli.hpp"
 #include "app/commands.hpp"
 #include "app/headless.hpp"
 #include "app/model_options.hpp"
 #include "app/output_pattern.hpp"
+#include "app/pose_source.hpp"
 #include "image/layout.hpp"
 #include "image/png_io.hpp"
 
@@ -21,7 +21,8 @@
 namespace glskin::app {
 namespace {
 
-const CommandSpec kSpec = {
+CommandSpec make_spec() {
+  CommandSpec spec = {
     "render",
     "MODEL [options]",
     "Renders a glTF model's animation headless (EGL or OSMesa, no display needed) into PNG frames and a\n"
@@ -46,6 +47,11 @@ const CommandSpec kSpec = {
     },
     1,
     1};
+  for (OptionSpec& o : pose_source_options()) spec.options.push_back(o);
+  return spec;
+}
+
+const CommandSpec kSpec = make_spec();
 
 // At most this many frames go on the contact sheet, evenly spread over the rendered ones.
 constexpr int kMaxSheetFrames = 48;
@@ -98,7 +104,7 @@ int run_render(const Args& args) {
     return fail_usage("render", model + ": " + e);
   std::vector<float> times;
   if (std::string e = frame_times(asset, animation, opt.value_or("time", ""), opt.value_or("frames", ""),
-                                  opt.value_or("fps", ""), times);
+                                  opt.value_or("fps", ""), !blend_requested(opt), times);
       !e.empty())
     return fail_usage("render", e);
   const int frames = static_cast<int>(times.size());
@@ -116,8 +122,10 @@ int run_render(const Args& args) {
       return fail_usage("render", pattern.sheet() + " exists (use --overwrite to replace it)");
   }
 
+  PoseSource poses;
+  if (std::string e = poses.init(asset, animation, opt); !e.empty()) return fail_usage("render", e);
   gpu::Camera camera;
-  if (std::string e = camera_from_option(opt.value_or("camera", "auto"), asset, scene, animation,
+  if (std::string e = camera_from_option(opt.value_or("camera", "auto"), asset, scene, animation, poses, times,
                                          static_cast<float>(width) / height, camera);
       !e.empty())
     return fail_usage("render", e);
@@ -132,7 +140,6 @@ int run_render(const Args& args) {
   std::error_code ec;
   if (!folder.empty()) std::filesystem::create_directories(folder, ec);
 
-  anim::Evaluator evaluator(asset);
   image::Image frame;
   std::vector<image::Image> sheet_frames;
   const int sheet_step = std::max(1, (frames + kMaxSheetFrames - 1) / kMaxSheetFrames);
@@ -142,7 +149,7 @@ int run_render(const Args& args) {
 
   for (int i = 0; i < frames; ++i) {
     const auto t0 = Clock::now();
-    const anim::Pose& pose = evaluator.evaluate(animation, times[i]);
+    const anim::Pose& pose = poses.evaluate(times[i]);
     if (std::string e = session.renderer().draw(asset, scene, pose, camera, render_options); !e.empty())
       return fail_usage("render", e);
     session.read_frame(frame);

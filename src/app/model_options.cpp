@@ -60,7 +60,8 @@ std::string select_scene(const scene::Asset& asset, const std::string& text, int
 }
 
 std::string frame_times(const scene::Asset& asset, int animation, const std::string& time_text,
-                        const std::string& frames_text, const std::string& fps_text, std::vector<float>& times) {
+                        const std::string& frames_text, const std::string& fps_text, bool wrap,
+                        std::vector<float>& times) {
   times.clear();
   if (!time_text.empty() && !frames_text.empty()) return "give either --time or --frames, not both";
   float fps = 30.0f;
@@ -85,7 +86,7 @@ std::string frame_times(const scene::Asset& asset, int animation, const std::str
   }
   for (int i = 0; i < frames; ++i) {
     const float offset = i / fps;
-    times.push_back(length > 0.0f ? start + std::fmod(offset, length) : start + offset);
+    times.push_back(wrap && length > 0.0f ? start + std::fmod(offset, length) : start + offset);
   }
   return {};
 }

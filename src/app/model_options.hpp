@@ -20,10 +20,12 @@ std::string select_animation(const scene::Asset& asset, const std::string& text,
 std::string select_scene(const scene::Asset& asset, const std::string& text, int& index);
 
 // The times of the frames to render: one at --time T; or --frames N at 1/fps apart; or, with neither,
-// one loop of the clip at fps (a single frame at t=0 without an animation). Times past the clip's end
-// wrap around (the clip loops), so --frames can show several loops.
+// one loop of the clip at fps (a single frame at t=0 without an animation). With `wrap`, times past the
+// clip's end wrap around (the clip loops), so --frames can show several loops; without it they run on
+// (blends loop their clips themselves, and root motion needs the unwrapped time).
 std::string frame_times(const scene::Asset& asset, int animation, const std::string& time_text,
-                        const std::string& frames_text, const std::string& fps_text, std::vector<float>& times);
+                        const std::string& frames_text, const std::string& fps_text, bool wrap,
+                        std::vector<float>& times);
 
 // The file name without folders and extension: "path/CesiumMan.gltf" → "CesiumMan".
 std::string model_stem(const std::string& path);
