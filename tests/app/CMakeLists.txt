@@ -111,3 +111,47 @@ if(Python3_FOUND)
     endforeach()
   endif()
 endif()
+
+# IK and blending through the command line (the libraries have their own unit tests).
+if(Python3_FOUND)
+  set(POSE_CHECK ${CMAKE_CURRENT_SOURCE_DIR}/pose_check.py)
+  # Joint1..Joint4 of the tentacle is 2.4 long; the target is 2.03 from Joint1, so reachable: the tip
+  # (node 7, Joint4) must land on it within 1e-4 of the chain length, whatever the clip does.
+  foreach(solver two-bone ccd fabrik jacobian-dls jacobian-pinv)
+    set(chain Joint1,Joint4)
+    if(solver STREQUAL "two-bone")
+      set(chain Joint2,Joint4)  # two bones exactly; target 1.3 from Joint2 (reach 1.6)
+      set(target 0.6,2.6,0.4)
+    else()
+      set(target 1.0,2.5,0.5)
+    endif()
+    add_test(NAME app_ik_reaches_target_${solver}
+      COMMAND ${Python3_EXECUTABLE} ${POSE_CHECK} tip ${GLSKIN_BIN} ${TENTACLE} 7 ${target} 2.4e-4
+              --animation wave --times 0,0.4,1.3 --ik-chain ${chain} --ik-target ${target} --ik-solver ${solver})
+  endforeach()
+  add_test(NAME app_blend_one_zero_is_the_first_clip
+    COMMAND ${Python3_EXECUTABLE} ${POSE_CHECK} same ${GLSKIN_BIN} ${TENTACLE}
+            "--animation wave --times 0,0.3,1.1,1.9" "--blend wave:1,curl:0 --times 0,0.3,1.1,1.9" 0)
+  add_test(NAME app_blend_clip_with_itself_is_the_clip
+    COMMAND ${Python3_EXECUTABLE} ${POSE_CHECK} same ${GLSKIN_BIN} ${TENTACLE}
+            "--animation curl --times 0.2,0.9,1.5" "--blend curl:0.3,curl:0.7 --times 0.2,0.9,1.5" 1e-5)
+  add_test(NAME app_ik_weight_zero_changes_nothing
+    COMMAND ${Python3_EXECUTABLE} ${POSE_CHECK} same ${GLSKIN_BIN} ${TENTACLE}
+            "--animation wave --times 0.5" "--animation wave --times 0.5 --ik-chain Joint1,Joint4 --ik-target 1,2.5,0.5 --ik-weight 0" 0)
+endif()
+set(more_failure_cases
+  "ik_unknown_joint|--ik-chain: |pose^${TENTACLE}^--ik-chain^Joint1,Elbow^--ik-target^1,2,3"
+  "ik_target_without_chain|needs both --ik-chain and --ik-target|pose^${TENTACLE}^--ik-target^1,2,3"
+  "ik_bad_solver|--ik-solver magic|pose^${TENTACLE}^--ik-chain^Joint1,Joint4^--ik-target^1,2,3^--ik-solver^magic"
+  "ik_bad_weight|--ik-weight 2|render^${TENTACLE}^--ik-chain^Joint1,Joint4^--ik-target^1,2,3^--ik-weight^2"
+  "blend_unknown_clip|walk|pose^${TENTACLE}^--blend^wave:1,walk:1"
+  "blend_and_crossfade|--crossfade|pose^${TENTACLE}^--blend^wave:1,curl:1^--crossfade^wave,curl,0,1"
+)
+foreach(case IN LISTS more_failure_cases)
+  string(REPLACE "|" ";" parts "${case}")
+  list(GET parts 0 name)
+  list(GET parts 1 expected)
+  list(GET parts 2 joined_args)
+  string(REPLACE "^" ";" command_args "${joined_args}")
+  add_test(NAME app_rejects_${name} COMMAND ${EXPECT_FAILURE} 2 "${expected}" ${GLSKIN_BIN} ${command_args})
+endforeach()
