@@ -22,3 +22,8 @@ target_link_libraries(bench_load PRIVATE glskin_gltf)
 
 add_executable(bench_render bench_render.cpp)
 target_link_libraries(bench_render PRIVATE glskin_gpu glskin_skin glskin_gltf glskin_context)
+
+# The crowd's CPU half (src/app/crowd.cpp is built here until src/app lists it).
+find_package(Threads REQUIRED)
+add_executable(bench_crowd bench_crowd.cpp ${CMAKE_SOURCE_DIR}/src/app/crowd.cpp)
+target_link_libraries(bench_crowd PRIVATE glskin_skin glskin_gltf Threads::Threads)

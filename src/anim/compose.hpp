@@ -13,16 +13,15 @@ namespace glskin::anim {
 
 // T * R * S as one matrix without three mat4 products: the rotation's columns scaled by the scale,
 // the translation in column 3. The rotation uses s = 2 / |q|², so a slightly non-unit quaternion
-// still gives a pure rotation (the standard quaternion-to-matrix formula), with the products formed
-// as q_i · (s q_j) so that the SSE form below gives the same values. The scalar form is the reference.
+// still gives a pure rotation (the standard quaternion-to-matrix formula), products formed as
+// (q_i q_j) s, as the SSE form below does too. The scalar form is the reference.
 inline glm::mat4 compose_trs_scalar(const scene::Transform& t) {
   const glm::quat& q = t.rotation;
   const float n = q.x * q.x + q.y * q.y + q.z * q.z + q.w * q.w;
   const float s = n > 0.0f ? 2.0f / n : 0.0f;
-  const float xs = q.x * s, ys = q.y * s, zs = q.z * s;
-  const float xx = q.x * xs, yy = q.y * ys, zz = q.z * zs;
-  const float xy = q.x * ys, xz = q.x * zs, yz = q.y * zs;
-  const float wx = q.w * xs, wy = q.w * ys, wz = q.w * zs;
+  const float xx = q.x * q.x * s, yy = q.y * q.y * s, zz = q.z * q.z * s;
+  const float xy = q.x * q.y * s, xz = q.x * q.z * s, yz = q.y * q.z * s;
+  const float wx = q.w * q.x * s, wy = q.w * q.y * s, wz = q.w * q.z * s;
   glm::mat4 m;
   m[0] = glm::vec4((1.0f - (yy + zz)) * t.scale.x, (xy + wz) * t.scale.x, (xz - wy) * t.scale.x, 0.0f);
   m[1] = glm::vec4((xy - wz) * t.scale.y, (1.0f - (xx + zz)) * t.scale.y, (yz + wx) * t.scale.y, 0.0f);
@@ -51,22 +50,22 @@ inline void trs_columns(const scene::Transform& t, __m128& c0, __m128& c1, __m12
   const float n = r.x * r.x + r.y * r.y + r.z * r.z + r.w * r.w;
   const float s = n > 0.0f ? 2.0f / n : 0.0f;
   const __m128 q = _mm_loadu_ps(&r.x);  // x y z w
-  const __m128 q2 = _mm_mul_ps(q, _mm_set1_ps(s));
+  const __m128 ss = _mm_set1_ps(s);
   const __m128 neg0 = _mm_castsi128_ps(_mm_set_epi32(0, 0, 0, static_cast<int>(0x80000000u)));
   const __m128 neg1 = _mm_castsi128_ps(_mm_set_epi32(0, 0, static_cast<int>(0x80000000u), 0));
   const __m128 neg2 = _mm_castsi128_ps(_mm_set_epi32(0, static_cast<int>(0x80000000u), 0, 0));
   const __m128 xyz = _mm_castsi128_ps(_mm_set_epi32(0, -1, -1, -1));
   // col0 = (1 − (yy + zz), xy + wz, xz − wy): P = (yy, xy, xz), Q = (zz, wz, wy).
-  c0 = rotation_column(_mm_mul_ps(shuffle<1, 0, 0, 3>(q), shuffle<1, 1, 2, 3>(q2)),
-                       _mm_mul_ps(shuffle<2, 3, 3, 3>(q), shuffle<2, 2, 1, 3>(q2)), neg2, neg0,
+  c0 = rotation_column(_mm_mul_ps(_mm_mul_ps(shuffle<1, 0, 0, 3>(q), shuffle<1, 1, 2, 3>(q)), ss),
+                       _mm_mul_ps(_mm_mul_ps(shuffle<2, 3, 3, 3>(q), shuffle<2, 2, 1, 3>(q)), ss), neg2, neg0,
                        _mm_set_ps(0, 0, 0, 1));
   // col1 = (xy − wz, 1 − (xx + zz), yz + wx): P = (xy, xx, yz), Q = (wz, zz, wx).
-  c1 = rotation_column(_mm_mul_ps(shuffle<0, 0, 1, 3>(q), shuffle<1, 0, 2, 3>(q2)),
-                       _mm_mul_ps(shuffle<3, 2, 3, 3>(q), shuffle<2, 2, 0, 3>(q2)), neg0, neg1,
+  c1 = rotation_column(_mm_mul_ps(_mm_mul_ps(shuffle<0, 0, 1, 3>(q), shuffle<1, 0, 2, 3>(q)), ss),
+                       _mm_mul_ps(_mm_mul_ps(shuffle<3, 2, 3, 3>(q), shuffle<2, 2, 0, 3>(q)), ss), neg0, neg1,
                        _mm_set_ps(0, 0, 1, 0));
   // col2 = (xz + wy, yz − wx, 1 − (xx + yy)): P = (xz, yz, xx), Q = (wy, wx, yy).
-  c2 = rotation_column(_mm_mul_ps(shuffle<0, 1, 0, 3>(q), shuffle<2, 2, 0, 3>(q2)),
-                       _mm_mul_ps(shuffle<3, 3, 1, 3>(q), shuffle<1, 0, 1, 3>(q2)), neg1, neg2,
+  c2 = rotation_column(_mm_mul_ps(_mm_mul_ps(shuffle<0, 1, 0, 3>(q), shuffle<2, 2, 0, 3>(q)), ss),
+                       _mm_mul_ps(_mm_mul_ps(shuffle<3, 3, 1, 3>(q), shuffle<1, 0, 1, 3>(q)), ss), neg1, neg2,
                        _mm_set_ps(0, 1, 0, 0));
   c0 = _mm_and_ps(_mm_mul_ps(c0, _mm_set1_ps(t.scale.x)), xyz);
   c1 = _mm_and_ps(_mm_mul_ps(c1, _mm_set1_ps(t.scale.y)), xyz);
@@ -74,7 +73,7 @@ inline void trs_columns(const scene::Transform& t, __m128& c0, __m128& c1, __m12
 }
 }  // namespace detail
 
-// The same with SSE: each rotation column from two lane-shuffled products of q and s·q. Equal to
+// The same with SSE: each rotation column from lane-shuffled products (q_i q_j) s. Equal to
 // compose_trs_scalar up to the sign of zeros (tests/anim test_compose).
 inline glm::mat4 compose_trs(const scene::Transform& t) {
   __m128 c0, c1, c2;
