@@ -60,6 +60,38 @@ inline void store3(float* out, __m128 v) {
   _mm_storel_pi(reinterpret_cast<__m64*>(out), v);
   _mm_store_ss(out + 2, _mm_shuffle_ps(v, v, _MM_SHUFFLE(2, 2, 2, 2)));
 }
+// Normalizes the blended dual quaternion and moves p (and n) by it: the end of the DQS vertex step.
+inline void finish_dqs(__m128 real, __m128 dual, const glm::vec3& p, const glm::vec3& n, float* out_p,
+                       float* out_n) {
+  const float len = std::sqrt(dot4(real, real));
+  if (len == 0.0f) {  // no valid influence: like LBS's zero matrix, the origin
+    out_p[0] = out_p[1] = out_p[2] = 0.0f;
+    if (out_n != nullptr) out_n[0] = out_n[1] = out_n[2] = 0.0f;
+    return;
+  }
+  const __m128 inv_len = _mm_set1_ps(len);
+  real = _mm_div_ps(real, inv_len);
+  dual = _mm_div_ps(dual, inv_len);
+  // Rotation by the unit quaternion (r, w): v' = v + 2 r × (r × v + w v); translation
+  // t = 2 (w_r d − w_d r + r × d), the vector part of 2 q_d q̄_r (Kavan et al. 2008, Algorithm 1).
+  const __m128 rw = _mm_shuffle_ps(real, real, _MM_SHUFFLE(3, 3, 3, 3));
+  const __m128 dw = _mm_shuffle_ps(dual, dual, _MM_SHUFFLE(3, 3, 3, 3));
+  const __m128 two = _mm_set1_ps(2.0f);
+  const __m128 t =
+      _mm_mul_ps(two, _mm_add_ps(_mm_sub_ps(_mm_mul_ps(rw, dual), _mm_mul_ps(dw, real)), cross3(real, dual)));
+  const __m128 pp = _mm_set_ps(0.0f, p.z, p.y, p.x);
+  const __m128 moved = _mm_add_ps(
+      _mm_add_ps(pp, _mm_mul_ps(two, cross3(real, _mm_add_ps(cross3(real, pp), _mm_mul_ps(rw, pp))))), t);
+  store3(out_p, moved);
+  if (out_n != nullptr) {
+    const __m128 nn = _mm_set_ps(0.0f, n.z, n.y, n.x);
+    __m128 rn =
+        _mm_add_ps(nn, _mm_mul_ps(two, cross3(real, _mm_add_ps(cross3(real, nn), _mm_mul_ps(rw, nn)))));
+    const float nl = std::sqrt(dot3(rn, rn));
+    if (nl > 0.0f) rn = _mm_div_ps(rn, _mm_set1_ps(nl));
+    store3(out_n, rn);
+  }
+}
 #endif
 
 }  // namespace
@@ -121,6 +153,34 @@ void skin_primitive_dqs(const scene::Primitive& prim, const std::vector<glm::mat
       continue;
     }
 
+#if defined(__SSE2__)
+    if (!eight) {  // the usual 4 influences: rigidity checked while blending, no indirection
+      const glm::u16vec4 jv = prim.joints0[v];
+      const glm::vec4 wv = prim.weights0[v];
+      __m128 real = _mm_setzero_ps(), dual = _mm_setzero_ps(), pivot = _mm_setzero_ps();
+      bool have_pivot = false, rigid = true;
+      for (int i = 0; i < 4 && rigid; ++i) {
+        const uint16_t j = jv[i];
+        float w = wv[i];
+        if (w == 0.0f || j >= joint_count) continue;
+        rigid = scratch.rigid[j] != 0;
+        const __m128 r = _mm_loadu_ps(&scratch.dq[j].real.x);
+        if (!have_pivot) {
+          pivot = r;
+          have_pivot = true;
+        } else if (dot4(r, pivot) < 0.0f) {
+          w = -w;
+        }
+        const __m128 ww = _mm_set1_ps(w);
+        real = _mm_add_ps(real, _mm_mul_ps(ww, r));
+        dual = _mm_add_ps(dual, _mm_mul_ps(ww, _mm_loadu_ps(&scratch.dq[j].dual.x)));
+      }
+      if (rigid) {
+        finish_dqs(real, dual, p, n, &positions[v].x, with_normals ? &(*normals)[v].x : nullptr);
+        continue;
+      }  // else the general code below: its LBS fallback
+    }
+#endif
     const Influences in{{&prim.joints0[v], eight ? &prim.joints1[v] : nullptr},
                         {&prim.weights0[v], eight ? &prim.weights1[v] : nullptr},
                         eight ? 2 : 1};
@@ -165,34 +225,7 @@ void skin_primitive_dqs(const scene::Primitive& prim, const std::vector<glm::mat
         real = _mm_add_ps(real, _mm_mul_ps(ww, r));
         dual = _mm_add_ps(dual, _mm_mul_ps(ww, _mm_loadu_ps(&scratch.dq[j].dual.x)));
       }
-    const float len = std::sqrt(dot4(real, real));
-    if (len == 0.0f) {  // no valid influence: like LBS's zero matrix, the origin
-      positions[v] = glm::vec3(0.0f);
-      if (with_normals) (*normals)[v] = glm::vec3(0.0f);
-      continue;
-    }
-    const __m128 inv_len = _mm_set1_ps(len);
-    real = _mm_div_ps(real, inv_len);
-    dual = _mm_div_ps(dual, inv_len);
-    // Rotation by the unit quaternion (r, w): v' = v + 2 r × (r × v + w v); translation
-    // t = 2 (w_r d − w_d r + r × d), the vector part of 2 q_d q̄_r (Kavan et al. 2008, Algorithm 1).
-    const __m128 rw = _mm_shuffle_ps(real, real, _MM_SHUFFLE(3, 3, 3, 3));
-    const __m128 dw = _mm_shuffle_ps(dual, dual, _MM_SHUFFLE(3, 3, 3, 3));
-    const __m128 two = _mm_set1_ps(2.0f);
-    const __m128 t = _mm_mul_ps(
-        two, _mm_add_ps(_mm_sub_ps(_mm_mul_ps(rw, dual), _mm_mul_ps(dw, real)), cross3(real, dual)));
-    const __m128 pp = _mm_set_ps(0.0f, p.z, p.y, p.x);
-    const __m128 moved = _mm_add_ps(
-        _mm_add_ps(pp, _mm_mul_ps(two, cross3(real, _mm_add_ps(cross3(real, pp), _mm_mul_ps(rw, pp))))), t);
-    store3(&positions[v].x, moved);
-    if (with_normals) {
-      const __m128 nn = _mm_set_ps(0.0f, n.z, n.y, n.x);
-      __m128 rn =
-          _mm_add_ps(nn, _mm_mul_ps(two, cross3(real, _mm_add_ps(cross3(real, nn), _mm_mul_ps(rw, nn)))));
-      const float nl = std::sqrt(dot3(rn, rn));
-      if (nl > 0.0f) rn = _mm_div_ps(rn, _mm_set1_ps(nl));
-      store3(&(*normals)[v].x, rn);
-    }
+    finish_dqs(real, dual, p, n, &positions[v].x, with_normals ? &(*normals)[v].x : nullptr);
 #else
     glm::vec4 real(0.0f), dual(0.0f), pivot(0.0f);
     bool have_pivot = false;
