@@ -133,6 +133,9 @@ void skin_primitive_dqs(const scene::Primitive& prim, const std::vector<glm::mat
   const size_t morphs = std::min(prim.targets.size(), morph_weights.size());
   if (skinned) dual_quat_palette(palette, scratch.dq, scratch.rigid);
   const size_t joint_count = palette.size();
+  // Plain pointers: each thread_local access would otherwise go through its TLS lookup.
+  const math::DualQuat* dqs = scratch.dq.data();
+  const uint8_t* rigid_joint = scratch.rigid.data();
 
   for (size_t v = 0; v < count; ++v) {
     glm::vec3 p = prim.positions[v];
@@ -163,8 +166,8 @@ void skin_primitive_dqs(const scene::Primitive& prim, const std::vector<glm::mat
         const uint16_t j = jv[i];
         float w = wv[i];
         if (w == 0.0f || j >= joint_count) continue;
-        rigid = scratch.rigid[j] != 0;
-        const __m128 r = _mm_loadu_ps(&scratch.dq[j].real.x);
+        rigid = rigid_joint[j] != 0;
+        const __m128 r = _mm_loadu_ps(&dqs[j].real.x);
         if (!have_pivot) {
           pivot = r;
           have_pivot = true;
@@ -173,7 +176,7 @@ void skin_primitive_dqs(const scene::Primitive& prim, const std::vector<glm::mat
         }
         const __m128 ww = _mm_set1_ps(w);
         real = _mm_add_ps(real, _mm_mul_ps(ww, r));
-        dual = _mm_add_ps(dual, _mm_mul_ps(ww, _mm_loadu_ps(&scratch.dq[j].dual.x)));
+        dual = _mm_add_ps(dual, _mm_mul_ps(ww, _mm_loadu_ps(&dqs[j].dual.x)));
       }
       if (rigid) {
         finish_dqs(real, dual, p, n, &positions[v].x, with_normals ? &(*normals)[v].x : nullptr);
@@ -188,7 +191,7 @@ void skin_primitive_dqs(const scene::Primitive& prim, const std::vector<glm::mat
     for (int s = 0; s < in.sets; ++s)
       for (int i = 0; i < 4; ++i) {
         const uint16_t j = (*in.joints[s])[i];
-        if ((*in.weights[s])[i] != 0.0f && j < joint_count && !scratch.rigid[j]) all_rigid = false;
+        if ((*in.weights[s])[i] != 0.0f && j < joint_count && !rigid_joint[j]) all_rigid = false;
       }
 
     if (!all_rigid) {  // linear blending, exactly as skin_primitive
@@ -214,7 +217,7 @@ void skin_primitive_dqs(const scene::Primitive& prim, const std::vector<glm::mat
         const uint16_t j = (*in.joints[s])[i];
         float w = (*in.weights[s])[i];
         if (w == 0.0f || j >= joint_count) continue;
-        const __m128 r = _mm_loadu_ps(&scratch.dq[j].real.x);  // glm::quat holds x y z w
+        const __m128 r = _mm_loadu_ps(&dqs[j].real.x);  // glm::quat holds x y z w
         if (!have_pivot) {
           pivot = r;
           have_pivot = true;
@@ -223,7 +226,7 @@ void skin_primitive_dqs(const scene::Primitive& prim, const std::vector<glm::mat
         }
         const __m128 ww = _mm_set1_ps(w);
         real = _mm_add_ps(real, _mm_mul_ps(ww, r));
-        dual = _mm_add_ps(dual, _mm_mul_ps(ww, _mm_loadu_ps(&scratch.dq[j].dual.x)));
+        dual = _mm_add_ps(dual, _mm_mul_ps(ww, _mm_loadu_ps(&dqs[j].dual.x)));
       }
     finish_dqs(real, dual, p, n, &positions[v].x, with_normals ? &(*normals)[v].x : nullptr);
 #else
@@ -234,7 +237,7 @@ void skin_primitive_dqs(const scene::Primitive& prim, const std::vector<glm::mat
         const uint16_t j = (*in.joints[s])[i];
         float w = (*in.weights[s])[i];
         if (w == 0.0f || j >= joint_count) continue;
-        const glm::vec4 r = as_vec4(scratch.dq[j].real);
+        const glm::vec4 r = as_vec4(dqs[j].real);
         if (!have_pivot) {
           pivot = r;
           have_pivot = true;
@@ -242,7 +245,7 @@ void skin_primitive_dqs(const scene::Primitive& prim, const std::vector<glm::mat
           w = -w;
         }
         real += w * r;
-        dual += w * as_vec4(scratch.dq[j].dual);
+        dual += w * as_vec4(dqs[j].dual);
       }
     const float len = glm::length(real);
     if (len == 0.0f) {  // no valid influence: like LBS's zero matrix, the origin
