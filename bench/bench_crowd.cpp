@@ -1,9 +1,14 @@
 // Crowd evaluation on the thread pool: ms per frame and evaluator joints per second (per thread) for
 // N instances of MODEL, plus peak memory. Checks a few instances against a lone evaluator.
-//   bench_crowd MODEL N THREADS FRAMES
+//   bench_crowd MODEL N THREADS FRAMES [egl|osmesa WIDTH HEIGHT]
+// With a backend it also draws every frame (Renderer::upload_crowd + draw_crowd + read back) and
+// prints ms per frame for evaluation, upload and draw.
 #include "anim/evaluator.hpp"
 #include "app/crowd.hpp"
+#include "context/context.hpp"
 #include "gltf/load.hpp"
+#include "gpu/renderer.hpp"
+#include "skin/bounds.hpp"
 
 #include <sys/resource.h>
 
@@ -50,6 +55,72 @@ int main(int argc, char** argv) {
       for (int c = 0; c < 4; ++c)
         if (glm::length(got[j][c] - want[c]) > 1e-5f) ++bad;
     }
+  }
+  if (argc >= 8) {
+    context::Backend backend;
+    if (!context::parse_backend(argv[5], backend)) return 2;
+    std::string error;
+    std::unique_ptr<context::Context> ctx = context::create_headless(backend, &error);
+    if (!ctx) {
+      std::fprintf(stderr, "%s\n", error.c_str());
+      return 1;
+    }
+    gpu::GlApi gl;
+    if (std::string e = gpu::load_gl_api(gl, reinterpret_cast<gpu::ProcLoader>(ctx->proc_loader()));
+        !e.empty())
+      return 1;
+    gpu::RenderOptions ro;
+    ro.width = std::atoi(argv[6]);
+    ro.height = std::atoi(argv[7]);
+    glm::vec3 lo(-1.0f), hi(1.0f);
+    skin::animated_bounds(asset, 0, asset.animations.empty() ? -1 : 0, 8, lo, hi);
+    glm::vec3 olo(1e30f), ohi(-1e30f);
+    for (int i = 0; i < crowd.instances(); ++i) {
+      olo = glm::min(olo, crowd.offset(i));
+      ohi = glm::max(ohi, crowd.offset(i));
+    }
+    const gpu::Camera camera =
+        gpu::frame_bounds(lo + olo, hi + ohi, static_cast<float>(ro.width) / ro.height);
+    std::vector<int> skin_begin;
+    for (size_t k = 0; k < asset.skins.size(); ++k)
+      skin_begin.push_back(crowd.skin_begin(static_cast<int>(k)));
+    std::vector<uint8_t> rgba;
+    gpu::Renderer renderer(gl);
+    if (std::string e = renderer.upload(asset); !e.empty()) {
+      std::fprintf(stderr, "%s\n", e.c_str());
+      return 1;
+    }
+    double eval_s = 0, upload_s = 0, draw_s = 0;
+    const int render_frames = std::max(1, frames / 10);
+    for (int f = -1; f < render_frames; ++f) {  // one warm-up frame
+      const auto t0 = std::chrono::steady_clock::now();
+      crowd.evaluate(static_cast<float>(f + 1) / 30.0f);
+      const auto t1 = std::chrono::steady_clock::now();
+      if (std::string e = renderer.upload_crowd(crowd.palettes()); !e.empty()) return 1;
+      gl.Finish();
+      const auto t2 = std::chrono::steady_clock::now();
+      if (std::string e = renderer.draw_crowd(asset, 0, crowd.pose(0), crowd.instances(),
+                                              crowd.joints_per_instance(), skin_begin, camera, ro);
+          !e.empty()) {
+        std::fprintf(stderr, "%s\n", e.c_str());
+        return 1;
+      }
+      renderer.framebuffer().read_rgba(rgba);
+      const auto t3 = std::chrono::steady_clock::now();
+      if (f < 0) continue;
+      eval_s += std::chrono::duration<double>(t1 - t0).count();
+      upload_s += std::chrono::duration<double>(t2 - t1).count();
+      draw_s += std::chrono::duration<double>(t3 - t2).count();
+    }
+    size_t lit = 0;  // pixels not the background: the crowd is on screen
+    for (size_t p = 0; p + 3 < rgba.size(); p += 4)
+      if (rgba[p] != 0x30 || rgba[p + 1] != 0x34 || rgba[p + 2] != 0x3c) ++lit;
+    std::printf(
+        "crowd_render %s %dx%d instances %d frames %d eval_ms %.2f upload_ms %.2f draw_ms %.2f "
+        "(draw calls per primitive: %d, one per instance until instanced draws are in the GL table) "
+        "covered_pixels %zu\n",
+        argv[5], ro.width, ro.height, crowd.instances(), render_frames, 1000 * eval_s / render_frames,
+        1000 * upload_s / render_frames, 1000 * draw_s / render_frames, crowd.instances(), lit);
   }
   struct rusage usage {};
   getrusage(RUSAGE_SELF, &usage);

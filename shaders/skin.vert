@@ -38,8 +38,13 @@ out vec3 v_world_position;
 out vec3 v_world_normal;
 out vec2 v_texcoord0;
 
+// A crowd keeps every instance's palettes in one buffer, instance-major: instance i's joint j of the
+// skin drawn is at u_palette_base + i * u_instance_stride + j (both 0 for a single model).
+uniform int u_palette_base;
+uniform int u_instance_stride;
+
 mat4 palette_matrix(uint joint) {
-  int base = int(joint) * 4;
+  int base = (u_palette_base + gl_InstanceID * u_instance_stride + int(joint)) * 4;
   return mat4(texelFetch(u_palette, base), texelFetch(u_palette, base + 1), texelFetch(u_palette, base + 2),
               texelFetch(u_palette, base + 3));
 }

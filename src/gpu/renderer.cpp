@@ -22,6 +22,7 @@ Renderer::Renderer(const GlApi& gl) : gl_(gl), framebuffer_(gl), gpu_asset_(gl) 
 
 Renderer::~Renderer() {
   gpu_asset_.release();
+  release_palette(gl_, crowd_palette_);
   if (program_ != 0) gl_.DeleteProgram(program_);
   if (white_texture_ != 0) gl_.DeleteTextures(1, &white_texture_);
 }
@@ -40,6 +41,8 @@ std::string Renderer::build() {
   loc_.eight_influences = gl_.GetUniformLocation(program_, "u_eight_influences");
   loc_.palette = gl_.GetUniformLocation(program_, "u_palette");
   loc_.skinning = gl_.GetUniformLocation(program_, "u_skinning");
+  loc_.palette_base = gl_.GetUniformLocation(program_, "u_palette_base");
+  loc_.instance_stride = gl_.GetUniformLocation(program_, "u_instance_stride");
   loc_.base_color_factor = gl_.GetUniformLocation(program_, "u_base_color_factor");
   loc_.base_color_texture = gl_.GetUniformLocation(program_, "u_base_color_texture");
   loc_.light_direction = gl_.GetUniformLocation(program_, "u_light_direction");
@@ -75,6 +78,32 @@ std::string Renderer::upload(const scene::Asset& asset) {
 
 std::string Renderer::draw(const scene::Asset& asset, int scene, const anim::Pose& pose, const Camera& camera,
                            const RenderOptions& options) {
+  return draw_scene(asset, scene, pose, camera, options, nullptr);
+}
+
+std::string Renderer::upload_crowd(const std::vector<glm::mat4>& palettes) {
+  if (program_ == 0) return "upload_crowd before upload";
+  if (static_cast<size_t>(crowd_palette_.capacity) < palettes.size()) {
+    release_palette(gl_, crowd_palette_);
+    if (std::string error = create_palette(gl_, static_cast<int>(palettes.size()), crowd_palette_);
+        !error.empty())
+      return "crowd palettes: " + error;
+  }
+  write_palette(gl_, crowd_palette_, palettes);
+  return "";
+}
+
+std::string Renderer::draw_crowd(const scene::Asset& asset, int scene, const anim::Pose& pose, int instances,
+                                 int joints_per_instance, const std::vector<int>& skin_begin,
+                                 const Camera& camera, const RenderOptions& options) {
+  if (static_cast<long long>(instances) * joints_per_instance > crowd_palette_.capacity)
+    return "draw_crowd: upload_crowd holds fewer palettes than instances x joints";
+  const Crowd crowd{instances, joints_per_instance, &skin_begin};
+  return draw_scene(asset, scene, pose, camera, options, &crowd);
+}
+
+std::string Renderer::draw_scene(const scene::Asset& asset, int scene, const anim::Pose& pose,
+                                 const Camera& camera, const RenderOptions& options, const Crowd* crowd) {
   if (program_ == 0) return "draw before upload";
   if (std::string error = framebuffer_.resize(options.width, options.height); !error.empty()) return error;
   framebuffer_.bind();
@@ -91,7 +120,7 @@ std::string Renderer::draw(const scene::Asset& asset, int scene, const anim::Pos
 
   // Each skin's palette once per frame, before any draw reads it.
   const auto& palettes = gpu_asset_.palettes();
-  for (size_t s = 0; s < palettes.size() && s < pose.palettes.size(); ++s) {
+  for (size_t s = 0; crowd == nullptr && s < palettes.size() && s < pose.palettes.size(); ++s) {
     write_palette(gl_, palettes[s], pose.palettes[s]);
   }
 
@@ -105,15 +134,17 @@ std::string Renderer::draw(const scene::Asset& asset, int scene, const anim::Pos
   gl_.Uniform3fv(loc_.light_color, 1, glm::value_ptr(options.light_color));
   gl_.Uniform3fv(loc_.ambient_color, 1, glm::value_ptr(options.ambient_color));
   gl_.Uniform1i(loc_.skinning, options.skinning == Skinning::Dqs ? 1 : 0);
+  gl_.Uniform1i(loc_.palette_base, 0);
+  gl_.Uniform1i(loc_.instance_stride, 0);
 
   const std::vector<int>& nodes = gpu_asset_.scene_nodes(scene);
-  for (int node : nodes) draw_node(asset, node, pose, options, false);
+  for (int node : nodes) draw_node(asset, node, pose, options, false, crowd);
   // Blended surfaces after the opaque ones, testing depth without writing it.
   gl_.Enable(GL_BLEND);
   // "over" for colour; alpha accumulates towards 1 so the image stays opaque over the background.
   gl_.BlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
   gl_.DepthMask(GL_FALSE);
-  for (int node : nodes) draw_node(asset, node, pose, options, true);
+  for (int node : nodes) draw_node(asset, node, pose, options, true, crowd);
   gl_.DepthMask(GL_TRUE);
   gl_.Disable(GL_BLEND);
 
@@ -125,7 +156,7 @@ std::string Renderer::draw(const scene::Asset& asset, int scene, const anim::Pos
 }
 
 void Renderer::draw_node(const scene::Asset& asset, int node_index, const anim::Pose& pose,
-                         const RenderOptions& options, bool blend_pass) {
+                         const RenderOptions& options, bool blend_pass, const Crowd* crowd) {
   if (node_index < 0 || node_index >= static_cast<int>(asset.nodes.size())) return;  // not the uploaded asset
   const scene::Node& node = asset.nodes[static_cast<size_t>(node_index)];
   const auto& meshes = gpu_asset_.meshes();
@@ -173,7 +204,10 @@ void Renderer::draw_node(const scene::Asset& asset, int node_index, const anim::
     gl_.ActiveTexture(GL_TEXTURE0 + kBaseColorUnit);
     gl_.BindTexture(GL_TEXTURE_2D, texture != 0 ? texture : white_texture_);
     gl_.ActiveTexture(GL_TEXTURE0 + kPaletteUnit);
-    gl_.BindTexture(GL_TEXTURE_BUFFER, skinned ? palettes[static_cast<size_t>(node.skin)].texture : 0);
+    const bool in_crowd = crowd != nullptr && skinned;
+    gl_.BindTexture(GL_TEXTURE_BUFFER, in_crowd  ? crowd_palette_.texture
+                                       : skinned ? palettes[static_cast<size_t>(node.skin)].texture
+                                                 : 0);
     // The pose's weights for this node (node.weights or mesh.weights, animated); none = no morphing.
     const std::vector<float>* weights = node_index < static_cast<int>(pose.morph_weights.size())
                                             ? &pose.morph_weights[static_cast<size_t>(node_index)]
@@ -191,11 +225,19 @@ void Renderer::draw_node(const scene::Asset& asset, int node_index, const anim::
     gl_.ActiveTexture(GL_TEXTURE0);
 
     gl_.BindVertexArray(primitive.vao);
-    if (primitive.indexed) {
-      gl_.DrawElements(primitive.mode, primitive.count, GL_UNSIGNED_INT, nullptr);
-    } else {
-      gl_.DrawArrays(primitive.mode, 0, primitive.count);
+    const int draws = in_crowd ? crowd->instances : 1;
+    const int skin_offset = in_crowd && static_cast<size_t>(node.skin) < crowd->skin_begin->size()
+                                ? (*crowd->skin_begin)[node.skin]
+                                : 0;
+    for (int i = 0; i < draws; ++i) {
+      if (in_crowd) gl_.Uniform1i(loc_.palette_base, i * crowd->joints_per_instance + skin_offset);
+      if (primitive.indexed) {
+        gl_.DrawElements(primitive.mode, primitive.count, GL_UNSIGNED_INT, nullptr);
+      } else {
+        gl_.DrawArrays(primitive.mode, 0, primitive.count);
+      }
     }
+    if (in_crowd) gl_.Uniform1i(loc_.palette_base, 0);
   }
 }
 

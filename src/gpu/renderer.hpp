@@ -48,22 +48,42 @@ class Renderer {
   std::string draw(const scene::Asset& asset, int scene, const anim::Pose& pose, const Camera& camera,
                    const RenderOptions& options);
 
+  // A crowd (src/app/crowd.hpp): every instance's palettes in one array, instance-major,
+  // `joints_per_instance` matrices per instance, skin s of an instance starting at skin_begin[s].
+  // upload_crowd writes them into one buffer texture (grown when too small, else no allocation);
+  // draw_crowd then draws like draw() but each skinned primitive for every instance, reading instance
+  // i's palettes (unskinned primitives once, at their node). Until gl_functions.inc has
+  // DrawElementsInstanced / DrawArraysInstanced, the instances are drawn by one call each, with
+  // u_palette_base selecting the instance; the shader already takes gl_InstanceID * u_instance_stride.
+  std::string upload_crowd(const std::vector<glm::mat4>& palettes);
+  std::string draw_crowd(const scene::Asset& asset, int scene, const anim::Pose& pose, int instances,
+                         int joints_per_instance, const std::vector<int>& skin_begin, const Camera& camera,
+                         const RenderOptions& options);
+
   Framebuffer& framebuffer() { return framebuffer_; }
   const GpuAsset& gpu_asset() const { return gpu_asset_; }
 
  private:
+  struct Crowd {
+    int instances;
+    int joints_per_instance;
+    const std::vector<int>* skin_begin;
+  };
   std::string build();
+  std::string draw_scene(const scene::Asset& asset, int scene, const anim::Pose& pose, const Camera& camera,
+                         const RenderOptions& options, const Crowd* crowd);
   void draw_node(const scene::Asset& asset, int node, const anim::Pose& pose, const RenderOptions& options,
-                 bool blend_pass);
+                 bool blend_pass, const Crowd* crowd);
 
   const GlApi& gl_;
   Framebuffer framebuffer_;
   GpuAsset gpu_asset_;
   GLuint program_ = 0;
   GLuint white_texture_ = 0;
+  GpuPalette crowd_palette_;
   struct Locations {
     GLint view_projection = -1, model = -1, normal_matrix = -1, skinned = -1, eight_influences = -1,
-          palette = -1, skinning = -1;
+          palette = -1, skinning = -1, palette_base = -1, instance_stride = -1;
     GLint base_color_factor = -1, base_color_texture = -1, light_direction = -1, light_color = -1;
     GLint ambient_color = -1, alpha_mode = -1, alpha_cutoff = -1;
     GLint morph_targets = -1, morph_vertex_count = -1, morph_weights = -1, morph = -1;
