@@ -8,7 +8,6 @@
 #include "context/context.hpp"
 #include "gltf/load.hpp"
 #include "gpu/renderer.hpp"
-#include "skin/bounds.hpp"
 
 #include <sys/resource.h>
 
@@ -72,15 +71,9 @@ int main(int argc, char** argv) {
     gpu::RenderOptions ro;
     ro.width = std::atoi(argv[6]);
     ro.height = std::atoi(argv[7]);
-    glm::vec3 lo(-1.0f), hi(1.0f);
-    skin::animated_bounds(asset, 0, asset.animations.empty() ? -1 : 0, 8, lo, hi);
-    glm::vec3 olo(1e30f), ohi(-1e30f);
-    for (int i = 0; i < crowd.instances(); ++i) {
-      olo = glm::min(olo, crowd.offset(i));
-      ohi = glm::max(ohi, crowd.offset(i));
-    }
-    const gpu::Camera camera =
-        gpu::frame_bounds(lo + olo, hi + ohi, static_cast<float>(ro.width) / ro.height);
+    glm::vec3 lo, hi;
+    crowd.bounds(lo, hi);
+    const gpu::Camera camera = gpu::frame_bounds(lo, hi, static_cast<float>(ro.width) / ro.height);
     std::vector<int> skin_begin;
     for (size_t k = 0; k < asset.skins.size(); ++k)
       skin_begin.push_back(crowd.skin_begin(static_cast<int>(k)));

@@ -33,15 +33,14 @@ std::string parse_crowd_option(const std::string& option, const std::string& val
   return "unknown crowd option '" + option + "'";
 }
 
-Crowd::Crowd(const scene::Asset& asset, int scene, const CrowdOptions& options) : asset_(asset) {
+Crowd::Crowd(const scene::Asset& asset, int scene, const CrowdOptions& options)
+    : asset_(asset), scene_(scene) {
   const int count = std::max(1, options.count);
   const int animations = static_cast<int>(asset.animations.size());
+  skin::animated_bounds(asset, scene, animations > 0 ? 0 : -1, 8, model_min_, model_max_);
   float spacing = options.spacing;
-  if (!(spacing > 0.0f)) {
-    glm::vec3 lo(-0.5f), hi(0.5f);
-    skin::animated_bounds(asset, scene, animations > 0 ? 0 : -1, 8, lo, hi);
-    spacing = 1.5f * std::max({hi.x - lo.x, hi.z - lo.z, 1e-3f});
-  }
+  if (!(spacing > 0.0f))
+    spacing = 1.5f * std::max({model_max_.x - model_min_.x, model_max_.z - model_min_.z, 1e-3f});
   const int side = static_cast<int>(std::ceil(std::sqrt(static_cast<double>(count))));
   for (size_t s = 0; s <= asset.skins.size(); ++s) {
     skin_begin_.push_back(joints_per_instance_);
@@ -74,6 +73,23 @@ Crowd::~Crowd() {
   }
   start_.notify_all();
   for (std::thread& t : workers_) t.join();
+}
+
+std::string Crowd::draw(gpu::Renderer& renderer, const gpu::Camera& camera,
+                        const gpu::RenderOptions& options) {
+  if (std::string error = renderer.upload_crowd(palettes_); !error.empty()) return error;
+  return renderer.draw_crowd(asset_, scene_, pose(0), instances(), joints_per_instance_, skin_begin_, camera,
+                             options);
+}
+
+void Crowd::bounds(glm::vec3& min_out, glm::vec3& max_out) const {
+  glm::vec3 lo(1e30f), hi(-1e30f);
+  for (const glm::vec3& o : offsets_) {
+    lo = glm::min(lo, o);
+    hi = glm::max(hi, o);
+  }
+  min_out = model_min_ + lo;
+  max_out = model_max_ + hi;
 }
 
 void Crowd::run_range(int begin, int end) {

@@ -3,6 +3,8 @@
 #pragma once
 
 #include "anim/evaluator.hpp"
+#include "gpu/camera.hpp"
+#include "gpu/renderer.hpp"
 #include "scene/asset.hpp"
 
 #include <glm/glm.hpp>
@@ -15,6 +17,12 @@
 #include <vector>
 
 namespace glskin::app {
+
+// For `glskin render MODEL --crowd N [--crowd-spacing S] [--crowd-animations all]`, per frame:
+//   Crowd crowd(asset, scene, options);                      // once (allocates, starts the threads)
+//   gpu::frame_bounds over crowd.bounds(...);                // once, for the camera
+//   crowd.evaluate(t); crowd.draw(renderer, camera, render_options);   // every frame
+// then read renderer.framebuffer() as for a single model.
 
 struct CrowdOptions {
   int count = 1;
@@ -41,6 +49,13 @@ class Crowd {
   // by the instance's grid offset (T(offset) × palette: the translation column plus the offset).
   void evaluate(float time);
 
+  // Uploads palettes() and draws the crowd with `renderer` (which must hold this asset's upload):
+  // Renderer::upload_crowd + draw_crowd. Returns "" or the reason.
+  std::string draw(gpu::Renderer& renderer, const gpu::Camera& camera, const gpu::RenderOptions& options);
+  // The whole grid's bounds over the clip (the model's animated bounds spread over the offsets), for
+  // gpu::frame_bounds.
+  void bounds(glm::vec3& min_out, glm::vec3& max_out) const;
+
   int instances() const { return static_cast<int>(evaluators_.size()); }
   int joints_per_instance() const { return joints_per_instance_; }
   int skin_begin(int skin) const { return skin_begin_[static_cast<size_t>(skin)]; }
@@ -54,6 +69,8 @@ class Crowd {
   void worker(int index);
 
   const scene::Asset& asset_;
+  int scene_ = 0;
+  glm::vec3 model_min_{-0.5f}, model_max_{0.5f};
   std::vector<std::unique_ptr<anim::Evaluator>> evaluators_;
   std::vector<int> animation_;
   std::vector<float> time_offset_;
