@@ -26,4 +26,4 @@ target_link_libraries(bench_render PRIVATE glskin_gpu glskin_skin glskin_gltf gl
 # The crowd's CPU half (src/app/crowd.cpp is built here until src/app lists it).
 find_package(Threads REQUIRED)
 add_executable(bench_crowd bench_crowd.cpp ${CMAKE_SOURCE_DIR}/src/app/crowd.cpp)
-target_link_libraries(bench_crowd PRIVATE glskin_gpu glskin_skin glskin_gltf glskin_context Threads::Threads)
+target_link_libraries(bench_crowd PRIVATE glskin_image glskin_gpu glskin_skin glskin_gltf glskin_context Threads::Threads)

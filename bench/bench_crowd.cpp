@@ -1,6 +1,7 @@
 // Crowd evaluation on the thread pool: ms per frame and evaluator joints per second (per thread) for
 // N instances of MODEL, plus peak memory. Checks a few instances against a lone evaluator.
-//   bench_crowd MODEL N THREADS FRAMES [egl|osmesa WIDTH HEIGHT]
+//   bench_crowd MODEL N THREADS FRAMES [egl|osmesa WIDTH HEIGHT]   (GLSKIN_CROWD_PNG=path saves the last
+//   frame)
 // With a backend it also draws every frame (Renderer::upload_crowd + draw_crowd + read back) and
 // prints ms per frame for evaluation, upload and draw.
 #include "anim/evaluator.hpp"
@@ -8,6 +9,7 @@
 #include "context/context.hpp"
 #include "gltf/load.hpp"
 #include "gpu/renderer.hpp"
+#include "image/png_io.hpp"
 
 #include <sys/resource.h>
 
@@ -105,6 +107,8 @@ int main(int argc, char** argv) {
       upload_s += std::chrono::duration<double>(t2 - t1).count();
       draw_s += std::chrono::duration<double>(t3 - t2).count();
     }
+    if (const char* png = std::getenv("GLSKIN_CROWD_PNG"))  // the last frame, to look at
+      image::write_png(png, image::Image{ro.width, ro.height, rgba});
     size_t lit = 0;  // pixels not the background: the crowd is on screen
     for (size_t p = 0; p + 3 < rgba.size(); p += 4)
       if (rgba[p] != 0x30 || rgba[p + 1] != 0x34 || rgba[p + 2] != 0x3c) ++lit;
