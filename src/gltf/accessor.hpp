@@ -14,7 +14,17 @@ namespace glskin::gltf::detail {
 struct Document {
   const tinygltf::Model& model;
   const std::vector<std::vector<uint8_t>>& buffers;
+  // Every read_*() charges what it allocates against this budget and fails past it: accessors
+  // without a bufferView (zeros) and accessors read by many primitives cost memory no byte of the
+  // file pays for, so a 1 kB file could otherwise ask for gigabytes. See decode_budget().
+  uint64_t max_decoded_bytes = UINT64_MAX;
+  mutable uint64_t decoded_bytes = 0;
 };
+
+// The budget for a file of `input_bytes` (the file plus its external buffers): a fixed 64 MiB plus 32
+// bytes per input byte, far above any real file's ratio (quantized data expands 4x to floats, and each
+// attribute is decoded about twice), far below what a forged count asks for.
+uint64_t decode_budget(uint64_t input_bytes);
 
 struct AccessorInfo {
   int component_type = 0;

@@ -2,6 +2,7 @@
 
 #include "gltf/error.hpp"
 #include "gltf/layout.hpp"
+#include "gltf/rotation.hpp"
 
 #include <cmath>
 #include <limits>
@@ -50,6 +51,30 @@ void check_output_type(const AccessorInfo& info, int accessor, scene::TargetPath
   if (!ok)
     fail(at, name + " has component type " + component_name(info.component_type) +
                  (info.normalized ? " (normalized)" : "") + ", not allowed for " + path_name(path));
+}
+
+// Rotation keys must be unit quaternions (3.11): a zero key becomes the identity, others are normalized,
+// with one warning per sampler. CUBICSPLINE tangents are not rotations and stay as they are. Integer keys
+// may be off by their quantization (up to half a step per component).
+void unit_rotation_keys(scene::Sampler& sampler, int component_type, const std::string& at,
+                        std::vector<std::string>& warnings) {
+  const double tolerance = kUnitTolerance + (component_type == kByte    ? 2.0 / 127.0
+                                             : component_type == kShort ? 2.0 / 32767.0
+                                                                        : 0.0);
+  const bool cubic = sampler.interpolation == scene::Interpolation::CubicSpline;
+  const size_t stride = cubic ? 12 : 4, first = cubic ? 4 : 0;
+  size_t fixed = 0, zero = 0;
+  for (size_t at_key = first; at_key + 4 <= sampler.values.size(); at_key += stride) {
+    const RotationFix fix = make_unit_rotation(sampler.values.data() + at_key, tolerance);
+    fixed += fix != RotationFix::None;
+    zero += fix == RotationFix::ReplacedZero;
+  }
+  if (fixed > 0)
+    warnings.push_back(
+        at + ": " + std::to_string(fixed) +
+        (fixed == 1 ? " rotation key is not a unit quaternion" : " rotation keys are not unit quaternions") +
+        "; normalized" +
+        (zero > 0 ? " (" + std::to_string(zero) + " of length 0 replaced by the identity)" : ""));
 }
 
 }  // namespace
@@ -131,6 +156,8 @@ void decode_animations(const Document& doc, scene::Asset& asset) {
       for (size_t v = 0; v < sampler.values.size(); ++v)
         if (!std::isfinite(sampler.values[v]))
           fail(oat, "output value " + std::to_string(v) + " is not finite");
+      if (sampler_path[s] == int(scene::TargetPath::Rotation))
+        unit_rotation_keys(sampler, output.component_type, oat, asset.warnings);
       start = std::min(start, sampler.times.front());
       end = std::max(end, sampler.times.back());
       anim.samplers.push_back(std::move(sampler));

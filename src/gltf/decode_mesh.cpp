@@ -108,12 +108,10 @@ void renormalize(scene::Primitive& prim, float tolerance, const std::string& at,
     }
     if (eight) prim.weights1[v] = w1;
   }
-  if (off > 0)
-    warnings.push_back(at + ": " + std::to_string(off) +
-                       " vertices had weights not summing to 1; renormalized");
+  auto vertices = [](size_t n) { return std::to_string(n) + (n == 1 ? " vertex" : " vertices"); };
+  if (off > 0) warnings.push_back(at + ": " + vertices(off) + " had weights not summing to 1; renormalized");
   if (zero > 0)
-    warnings.push_back(at + ": " + std::to_string(zero) +
-                       " vertices had all-zero weights; gave influence slot 0 weight 1");
+    warnings.push_back(at + ": " + vertices(zero) + " had all-zero weights; gave influence slot 0 weight 1");
 }
 
 // Returns the tolerance renormalize() applies to these weights.

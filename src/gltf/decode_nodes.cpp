@@ -2,11 +2,14 @@
 
 #include "gltf/error.hpp"
 #include "gltf/layout.hpp"
+#include "gltf/rotation.hpp"
 #include "scene/hierarchy.hpp"
 
 #include <glm/gtc/type_ptr.hpp>
 
 #include <cmath>
+#include <set>
+#include <utility>
 
 namespace glskin::gltf::detail {
 namespace {
@@ -27,7 +30,27 @@ scene::Transform decompose(const glm::mat4& m) {
   return t;
 }
 
-scene::Node decode_node(const tinygltf::Node& src) {
+// A zero rotation becomes the identity, any other non-unit one is normalized, each with a warning: the
+// file is invalid but still drawable.
+glm::quat unit_rotation(std::vector<double> xyzw, const std::string& at, std::vector<std::string>& warnings) {
+  double length = 0.0;
+  switch (make_unit_rotation(xyzw.data(), kUnitTolerance, &length)) {
+    case RotationFix::ReplacedZero:
+      warnings.push_back(at + ": rotation [0, 0, 0, 0] has length 0; replaced by the identity");
+      break;
+    case RotationFix::Normalized:
+      warnings.push_back(at + ": rotation of length " + length_text(length) +
+                         " is not a unit quaternion; normalized");
+      break;
+    case RotationFix::None:
+      break;
+  }
+  // glTF (x, y, z, w) → glm::quat(w, x, y, z)
+  return glm::quat(float(xyzw[3]), float(xyzw[0]), float(xyzw[1]), float(xyzw[2]));
+}
+
+scene::Node decode_node(const tinygltf::Node& src, const std::string& at,
+                        std::vector<std::string>& warnings) {
   scene::Node node;
   node.name = src.name;
   node.children = src.children;
@@ -43,9 +66,8 @@ scene::Node decode_node(const tinygltf::Node& src) {
   }
   if (src.translation.size() == 3)
     node.rest.translation = {float(src.translation[0]), float(src.translation[1]), float(src.translation[2])};
-  if (src.rotation.size() == 4)  // glTF (x, y, z, w) → glm::quat(w, x, y, z)
-    node.rest.rotation = glm::quat(float(src.rotation[3]), float(src.rotation[0]), float(src.rotation[1]),
-                                   float(src.rotation[2]));
+  if (src.rotation.size() == 4)
+    node.rest.rotation = unit_rotation(src.rotation, ptr(at, "rotation"), warnings);
   if (src.scale.size() == 3)
     node.rest.scale = {float(src.scale[0]), float(src.scale[1]), float(src.scale[2])};
   return node;
@@ -68,8 +90,12 @@ scene::Skin decode_skin(const Document& doc, const tinygltf::Skin& src, const st
       fail(iat, name + " has " + std::to_string(info.count) + " matrices for " +
                     std::to_string(skin.joints.size()) + " joints");
     const std::vector<float> f = read_floats(doc, src.inverseBindMatrices);
-    for (size_t j = 0; j < skin.joints.size(); ++j)
+    for (size_t j = 0; j < skin.joints.size(); ++j) {
+      // A NaN or infinite inverse bind matrix poisons every vertex the joint influences.
+      for (int i = 0; i < 16; ++i)
+        if (!std::isfinite(f[16 * j + i])) fail(iat, "matrix " + std::to_string(j) + " is not finite");
       skin.inverse_bind_matrices[j] = glm::make_mat4(f.data() + 16 * j);
+    }
   }
   return skin;
 }
@@ -108,7 +134,8 @@ void check_joints(scene::Asset& asset, int node_index) {
 
 void decode_nodes(const Document& doc, scene::Asset& asset) {
   const tinygltf::Model& model = doc.model;
-  for (const tinygltf::Node& src : model.nodes) asset.nodes.push_back(decode_node(src));
+  for (size_t n = 0; n < model.nodes.size(); ++n)
+    asset.nodes.push_back(decode_node(model.nodes[n], ptr("/nodes", n), asset.warnings));
 
   for (size_t s = 0; s < model.skins.size(); ++s)
     asset.skins.push_back(decode_skin(doc, model.skins[s], ptr("/skins", s)));
@@ -134,6 +161,9 @@ void decode_nodes(const Document& doc, scene::Asset& asset) {
   for (const tinygltf::Scene& src : model.scenes) asset.scenes.push_back({src.name, src.nodes});
   asset.default_scene = model.defaultScene >= 0 ? model.defaultScene : (asset.scenes.empty() ? -1 : 0);
 
+  // Joint indices depend only on the (mesh, skin) pair: checking each pair once keeps a file with many
+  // nodes instancing one big skinned mesh linear, not nodes x vertices.
+  std::set<std::pair<int, int>> checked;
   for (size_t n = 0; n < asset.nodes.size(); ++n) {
     const scene::Node& node = asset.nodes[n];
     const std::string at = ptr("/nodes", n);
@@ -142,7 +172,7 @@ void decode_nodes(const Document& doc, scene::Asset& asset) {
       fail(ptr(at, "weights"), std::to_string(node.weights.size()) + " weights but mesh " +
                                    std::to_string(node.mesh) + " has " +
                                    std::to_string(asset.meshes[node.mesh].weights.size()) + " morph targets");
-    check_joints(asset, int(n));
+    if (checked.insert({node.mesh, node.skin}).second) check_joints(asset, int(n));
   }
 
   const std::string hierarchy = scene::compute_hierarchy(asset);

@@ -2,6 +2,8 @@
 
 #include "gltf/error.hpp"
 
+#include <algorithm>
+#include <cctype>
 #include <string>
 
 namespace glskin::gltf::detail {
@@ -17,8 +19,15 @@ uint32_t read_u32(const std::vector<uint8_t>& bytes, size_t at) {
 
 }  // namespace
 
-bool is_glb(const std::vector<uint8_t>& bytes) {
-  return bytes.size() >= 4 && bytes[0] == 'g' && bytes[1] == 'l' && bytes[2] == 'T' && bytes[3] == 'F';
+bool is_glb(const std::vector<uint8_t>& bytes, const std::string& display_name) {
+  static constexpr char kMagic[] = "glTF";
+  if (bytes.size() < 4) {
+    std::string ext = display_name.size() >= 4 ? display_name.substr(display_name.size() - 4) : "";
+    for (char& c : ext) c = char(std::tolower(static_cast<unsigned char>(c)));
+    const bool named_glb = ext == ".glb";
+    return named_glb || (!bytes.empty() && std::equal(bytes.begin(), bytes.end(), kMagic));
+  }
+  return std::equal(bytes.begin(), bytes.begin() + 4, kMagic);
 }
 
 GlbParts split_glb(const std::vector<uint8_t>& bytes) {

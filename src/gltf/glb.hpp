@@ -4,6 +4,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <string>
 #include <string_view>
 #include <vector>
 
@@ -15,8 +16,9 @@ struct GlbParts {
   size_t bin_size = 0;
 };
 
-// True when the bytes start with the GLB magic "glTF".
-bool is_glb(const std::vector<uint8_t>& bytes);
+// True when the bytes start with the GLB magic "glTF", or are too short to hold it and either are a
+// prefix of it or come from a file named *.glb: those are truncated GLB headers, not invalid JSON.
+bool is_glb(const std::vector<uint8_t>& bytes, const std::string& display_name = "");
 
 // Splits a GLB into its chunks; fails (LoadFailure with an empty pointer) on a truncated or
 // inconsistent header or chunk. The views point into `bytes`.

@@ -116,10 +116,10 @@ void parse_model(json stripped, tinygltf::Model& model) {
     fail("", "tinygltf: " + one_line(err.empty() ? "parse failed" : err));
 }
 
-void decode(const std::vector<uint8_t>& bytes, const std::string& base_dir, const LoadOptions& options,
-            scene::Asset& asset) {
+void decode(const std::string& display_name, const std::vector<uint8_t>& bytes, const std::string& base_dir,
+            const LoadOptions& options, scene::Asset& asset) {
   detail::GlbParts glb;
-  const bool binary = detail::is_glb(bytes);
+  const bool binary = detail::is_glb(bytes, display_name);
   std::string_view text;
   if (binary) {
     glb = detail::split_glb(bytes);
@@ -143,7 +143,9 @@ void decode(const std::vector<uint8_t>& bytes, const std::string& base_dir, cons
 
   tinygltf::Model model;
   parse_model(root, model);
-  const detail::Document doc{model, buffers};
+  uint64_t input_bytes = bytes.size();
+  for (const auto& buffer : buffers) input_bytes += buffer.size();
+  const detail::Document doc{model, buffers, detail::decode_budget(input_bytes)};
   detail::decode_meshes(doc, asset);
   detail::decode_nodes(doc, asset);
   detail::decode_animations(doc, asset);
@@ -158,7 +160,7 @@ std::string load_from_memory(const std::string& display_name, const std::vector<
   scene::Asset asset;
   asset.source_path = display_name;
   try {
-    decode(bytes, base_dir, options, asset);
+    decode(display_name, bytes, base_dir, options, asset);
   } catch (const detail::LoadFailure& f) {
     return one_line(display_name + ": " + (f.pointer.empty() ? "" : f.pointer + ": ") + f.reason);
   } catch (const std::bad_alloc&) {

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 #include <glm/gtc/matrix_transform.hpp>
 
+#include <algorithm>
 #include <cmath>
 
 namespace glskin::gltf::test {
@@ -359,9 +360,9 @@ TEST(GltfDecode, WeightsAreRenormalizedWithOneWarningPerPrimitive) {
   EXPECT_EQ(p.joints0[2], glm::u16vec4(1, 0, 0, 0));  // the joint in slot 0 is kept
   ASSERT_EQ(l.asset.warnings.size(), 2u);
   EXPECT_EQ(l.asset.warnings[0],
-            "/meshes/0/primitives/0: 1 vertices had weights not summing to 1; renormalized");
+            "/meshes/0/primitives/0: 1 vertex had weights not summing to 1; renormalized");
   EXPECT_EQ(l.asset.warnings[1],
-            "/meshes/0/primitives/0: 1 vertices had all-zero weights; gave influence slot 0 weight 1");
+            "/meshes/0/primitives/0: 1 vertex had all-zero weights; gave influence slot 0 weight 1");
 }
 
 // UNSIGNED_BYTE weights rounded correctly may miss 1 by half a step per influence: no warning; a sum
@@ -381,7 +382,7 @@ TEST(GltfDecode, QuantizedWeightsToleranceFollowsTheStep) {
   ASSERT_EQ(l.error, "");
   ASSERT_EQ(l.asset.warnings.size(), 1u);
   EXPECT_EQ(l.asset.warnings[0],
-            "/meshes/0/primitives/0: 1 vertices had weights not summing to 1; renormalized");
+            "/meshes/0/primitives/0: 1 vertex had weights not summing to 1; renormalized");
   EXPECT_NEAR(l.asset.meshes[0].primitives[0].weights0[0].x, 85.0f / 257.0f, 1e-6f);
   EXPECT_NEAR(l.asset.meshes[0].primitives[0].weights0[1].z, 50.0f / 250.0f, 1e-6f);
 }
@@ -456,7 +457,23 @@ TEST(GltfDecode, AnimationInterpolationsQuantizedRotationsAndWeights) {
   EXPECT_EQ(a.samplers[0].interpolation, Interpolation::Step);
   EXPECT_EQ(a.samplers[1].interpolation, Interpolation::Linear);
   EXPECT_EQ(a.samplers[2].interpolation, Interpolation::CubicSpline);
-  EXPECT_EQ(a.samplers[1].values, (std::vector<float>{0, 0, 0, 1, 0, -1, 0, float(16384.0 / 32767.0)}));
+  // Key 1 decodes to (0, -1, 0, 16384/32767), length ~1.118: not a unit quaternion, so it is normalized
+  // (with a warning); key 0 is unit and stays bit-identical.
+  const double w = 16384.0 / 32767.0, len = std::sqrt(1.0 + w * w);
+  const std::vector<float>& q = a.samplers[1].values;
+  ASSERT_EQ(q.size(), 8u);
+  EXPECT_EQ((std::vector<float>(q.begin(), q.begin() + 4)), (std::vector<float>{0, 0, 0, 1}));
+  EXPECT_FLOAT_EQ(q[5], float(-1.0 / len));
+  EXPECT_FLOAT_EQ(q[7], float(w / len));
+  EXPECT_EQ(q[4], 0.0f);
+  EXPECT_EQ(q[6], 0.0f);
+  EXPECT_NE(std::find_if(l.asset.warnings.begin(), l.asset.warnings.end(),
+                         [](const std::string& s) {
+                           return s ==
+                                  "/animations/0/samplers/1/output: 1 rotation key is not a unit quaternion; "
+                                  "normalized";
+                         }),
+            l.asset.warnings.end());
   EXPECT_EQ(a.samplers[2].values.size(), 18u);
   EXPECT_EQ(a.samplers[2].values[3], 1.0f);
   EXPECT_EQ(a.samplers[3].components, 2);
