@@ -7,6 +7,7 @@ add_executable(glskin
   output_pattern.cpp
   camera_option.cpp
   pose_source.cpp
+  crowd.cpp
   headless.cpp
   json_writer.cpp
   cmd_info.cpp

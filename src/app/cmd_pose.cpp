@@ -6,6 +6,8 @@
 #include "app/model_options.hpp"
 #include "app/pose_source.hpp"
 #include "scene/hierarchy.hpp"
+#include "gpu/skinning.hpp"
+#include "skin/dqs.hpp"
 #include "skin/lbs.hpp"
 
 #include <cstdio>
@@ -34,6 +36,7 @@ CommandSpec make_spec() {
         {"normals", "", "also write skinned world-space normals (\"normals\")"},
         {"output", "FILE", "write the JSON to FILE instead of standard output"},
         {"overwrite", "", "replace FILE when it exists"},
+        {"skinning", "lbs|dqs", "linear blend (default) or dual-quaternion skinning of the positions"},
     },
     1,
     1};
@@ -65,6 +68,9 @@ int run_pose(const Args& args) {
   std::vector<float> times = {0.0f};
   if (auto t = opt.value("times"); t && !parse_float_list(*t, times))
     return fail_usage("pose", "--times " + *t + ": expected comma-separated seconds, e.g. 0,0.5,1");
+  gpu::Skinning skinning = gpu::Skinning::Lbs;
+  if (auto k = opt.value("skinning"); k && !gpu::parse_skinning(*k, skinning))
+    return fail_usage("pose", "--skinning " + *k + ": expected lbs or dqs");
   const std::string output = opt.value_or("output", "");
   if (!output.empty() && !opt.has("overwrite") && std::filesystem::exists(output))
     return fail_usage("pose", output + " exists (use --overwrite to replace it)");
@@ -138,8 +144,12 @@ int run_pose(const Args& args) {
       if (node.mesh < 0 || node.skin < 0) continue;
       const auto& primitives = asset.meshes[node.mesh].primitives;
       for (size_t p = 0; p < primitives.size(); ++p) {
-        skin::skin_primitive(primitives[p], pose.palettes[node.skin], pose.morph_weights[n], positions,
-                             with_normals ? &normals : nullptr);
+        if (skinning == gpu::Skinning::Dqs)
+          skin::skin_primitive_dqs(primitives[p], pose.palettes[node.skin], pose.morph_weights[n], positions,
+                                   with_normals ? &normals : nullptr);
+        else
+          skin::skin_primitive(primitives[p], pose.palettes[node.skin], pose.morph_weights[n], positions,
+                               with_normals ? &normals : nullptr);
         json.begin_object();
         json.key("node");
         json.value(n);

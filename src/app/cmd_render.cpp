@@ -5,7 +5,9 @@
 #include "app/headless.hpp"
 #include "app/model_options.hpp"
 #include "app/output_pattern.hpp"
+#include "app/crowd.hpp"
 #include "app/pose_source.hpp"
+#include "gpu/skinning.hpp"
 #include "image/layout.hpp"
 #include "image/png_io.hpp"
 
@@ -15,6 +17,7 @@
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -44,6 +47,11 @@ CommandSpec make_spec() {
         {"no-contact-sheet", "", "do not write the contact sheet (<pattern>_sheet.png)"},
         {"overwrite", "", "replace output files that exist (default: refuse and exit 2)"},
         {"quiet", "", "print nothing but errors"},
+        {"skinning", "lbs|dqs", "linear blend (default) or dual-quaternion skinning in the vertex shader"},
+        {"crowd", "N", "draw N instances on a grid, each at its own time offset (one palette buffer)"},
+        {"crowd-spacing", "S", "grid step of the crowd (default 1.5 x the model's width)"},
+        {"crowd-animations", "all|first", "crowd instances cycle through all animations (default: first)"},
+        {"threads", "N", "threads evaluating the crowd (default: all cores)"},
     },
     1,
     1};
@@ -89,6 +97,18 @@ int run_render(const Args& args) {
   render_options.height = height;
   if (auto c = opt.value("background"); c && !parse_rgb_hex(*c, render_options.background))
     return fail_usage("render", "--background " + *c + ": expected a hex colour RRGGBB");
+  if (auto k = opt.value("skinning"); k && !gpu::parse_skinning(*k, render_options.skinning))
+    return fail_usage("render", "--skinning " + *k + ": expected lbs or dqs");
+  CrowdOptions crowd_options;
+  const bool crowd_mode = opt.has("crowd");
+  for (const char* name : {"crowd", "crowd-spacing", "crowd-animations", "threads"})
+    if (auto v = opt.value(name)) {
+      if (!crowd_mode) return fail_usage("render", std::string("--") + name + " needs --crowd N");
+      if (std::string e = parse_crowd_option(std::string("--") + name, *v, crowd_options); !e.empty())
+        return fail_usage("render", e);
+    }
+  if (crowd_mode && (blend_requested(opt) || opt.has("ik-chain")))
+    return fail_usage("render", "--crowd plays plain clips: it cannot be combined with blending or IK options");
 
   OutputPattern pattern;
   const std::string pattern_text =
@@ -124,11 +144,19 @@ int run_render(const Args& args) {
 
   PoseSource poses;
   if (std::string e = poses.init(asset, animation, opt); !e.empty()) return fail_usage("render", e);
+  std::unique_ptr<Crowd> crowd;
+  if (crowd_mode) crowd = std::make_unique<Crowd>(asset, scene, crowd_options);
   gpu::Camera camera;
-  if (std::string e = camera_from_option(opt.value_or("camera", "auto"), asset, scene, animation, poses, times,
-                                         static_cast<float>(width) / height, camera);
-      !e.empty())
+  const std::string camera_text = opt.value_or("camera", "auto");
+  if (crowd && camera_text == "auto") {
+    glm::vec3 lo, hi;
+    crowd->bounds(lo, hi);
+    camera = gpu::frame_bounds(lo, hi, static_cast<float>(width) / height);
+  } else if (std::string e = camera_from_option(camera_text, asset, scene, animation, poses, times,
+                                                static_cast<float>(width) / height, camera);
+             !e.empty()) {
     return fail_usage("render", e);
+  }
 
   HeadlessSession session;
   if (std::string e = session.open(backend); !e.empty()) return fail_usage("render", e);
@@ -149,9 +177,15 @@ int run_render(const Args& args) {
 
   for (int i = 0; i < frames; ++i) {
     const auto t0 = Clock::now();
-    const anim::Pose& pose = poses.evaluate(times[i]);
-    if (std::string e = session.renderer().draw(asset, scene, pose, camera, render_options); !e.empty())
-      return fail_usage("render", e);
+    if (crowd) {
+      crowd->evaluate(times[i]);
+      if (std::string e = crowd->draw(session.renderer(), camera, render_options); !e.empty())
+        return fail_usage("render", e);
+    } else {
+      const anim::Pose& pose = poses.evaluate(times[i]);
+      if (std::string e = session.renderer().draw(asset, scene, pose, camera, render_options); !e.empty())
+        return fail_usage("render", e);
+    }
     session.read_frame(frame);
     const auto t1 = Clock::now();
     if (std::string e = image::write_png(pattern.frame(i), frame); !e.empty()) return fail_usage("render", e);

@@ -83,6 +83,8 @@ GLSKIN_GL(void, VertexAttribIPointer, (GLuint index, GLint size, GLenum type, GL
 GLSKIN_GL(void, VertexAttrib4f, (GLuint index, GLfloat x, GLfloat y, GLfloat z, GLfloat w))
 GLSKIN_GL(void, DrawArrays, (GLenum mode, GLint first, GLsizei count))
 GLSKIN_GL(void, DrawElements, (GLenum mode, GLsizei count, GLenum type, const void* indices))
+GLSKIN_GL(void, DrawArraysInstanced, (GLenum mode, GLint first, GLsizei count, GLsizei instancecount))
+GLSKIN_GL(void, DrawElementsInstanced, (GLenum mode, GLsizei count, GLenum type, const void* indices, GLsizei instancecount))
 // Textures.
 GLSKIN_GL(void, GenTextures, (GLsizei n, GLuint* textures))
 GLSKIN_GL(void, DeleteTextures, (GLsizei n, const GLuint* textures))

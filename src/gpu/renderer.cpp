@@ -225,19 +225,25 @@ void Renderer::draw_node(const scene::Asset& asset, int node_index, const anim::
     gl_.ActiveTexture(GL_TEXTURE0);
 
     gl_.BindVertexArray(primitive.vao);
-    const int draws = in_crowd ? crowd->instances : 1;
-    const int skin_offset = in_crowd && static_cast<size_t>(node.skin) < crowd->skin_begin->size()
-                                ? (*crowd->skin_begin)[node.skin]
-                                : 0;
-    for (int i = 0; i < draws; ++i) {
-      if (in_crowd) gl_.Uniform1i(loc_.palette_base, i * crowd->joints_per_instance + skin_offset);
-      if (primitive.indexed) {
-        gl_.DrawElements(primitive.mode, primitive.count, GL_UNSIGNED_INT, nullptr);
-      } else {
-        gl_.DrawArrays(primitive.mode, 0, primitive.count);
-      }
+    if (in_crowd) {
+      // One instanced draw per primitive: instance i reads its palette at
+      // skin_begin[skin] + i * joints_per_instance (skin.vert, gl_InstanceID * u_instance_stride).
+      const int skin_offset = static_cast<size_t>(node.skin) < crowd->skin_begin->size()
+                                  ? (*crowd->skin_begin)[node.skin]
+                                  : 0;
+      gl_.Uniform1i(loc_.palette_base, skin_offset);
+      gl_.Uniform1i(loc_.instance_stride, crowd->joints_per_instance);
+      if (primitive.indexed)
+        gl_.DrawElementsInstanced(primitive.mode, primitive.count, GL_UNSIGNED_INT, nullptr, crowd->instances);
+      else
+        gl_.DrawArraysInstanced(primitive.mode, 0, primitive.count, crowd->instances);
+      gl_.Uniform1i(loc_.palette_base, 0);
+      gl_.Uniform1i(loc_.instance_stride, 0);
+    } else if (primitive.indexed) {
+      gl_.DrawElements(primitive.mode, primitive.count, GL_UNSIGNED_INT, nullptr);
+    } else {
+      gl_.DrawArrays(primitive.mode, 0, primitive.count);
     }
-    if (in_crowd) gl_.Uniform1i(loc_.palette_base, 0);
   }
 }
 

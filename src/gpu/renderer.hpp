@@ -51,10 +51,9 @@ class Renderer {
   // A crowd (src/app/crowd.hpp): every instance's palettes in one array, instance-major,
   // `joints_per_instance` matrices per instance, skin s of an instance starting at skin_begin[s].
   // upload_crowd writes them into one buffer texture (grown when too small, else no allocation);
-  // draw_crowd then draws like draw() but each skinned primitive for every instance, reading instance
-  // i's palettes (unskinned primitives once, at their node). Until gl_functions.inc has
-  // DrawElementsInstanced / DrawArraysInstanced, the instances are drawn by one call each, with
-  // u_palette_base selecting the instance; the shader already takes gl_InstanceID * u_instance_stride.
+  // draw_crowd then draws like draw(), each skinned primitive once for all instances with
+  // DrawElementsInstanced / DrawArraysInstanced: instance i reads its palettes at u_palette_base +
+  // gl_InstanceID * u_instance_stride (unskinned primitives once, at their node).
   std::string upload_crowd(const std::vector<glm::mat4>& palettes);
   std::string draw_crowd(const scene::Asset& asset, int scene, const anim::Pose& pose, int instances,
                          int joints_per_instance, const std::vector<int>& skin_begin, const Camera& camera,

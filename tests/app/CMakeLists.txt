@@ -155,3 +155,29 @@ foreach(case IN LISTS more_failure_cases)
   string(REPLACE "^" ";" command_args "${joined_args}")
   add_test(NAME app_rejects_${name} COMMAND ${EXPECT_FAILURE} 2 "${expected}" ${GLSKIN_BIN} ${command_args})
 endforeach()
+
+# A crowd of one (instanced, palettes in the crowd buffer) draws exactly the plain model; DQS of the rest pose
+# (identity palettes) is LBS of it.
+set(SAME_RENDER ${CMAKE_CURRENT_SOURCE_DIR}/same_render.sh)
+set(fixed_view "${TENTACLE} --camera 2,2,6,0,1.5,0,40 --time 0.7 --size 160x160")
+add_test(NAME app_crowd_of_one_is_the_model
+  COMMAND ${SAME_RENDER} ${GLSKIN_BIN} ${CMAKE_CURRENT_BINARY_DIR}/same crowd1 "${fixed_view}" "" "--crowd 1")
+add_test(NAME app_dqs_rest_pose_is_lbs
+  COMMAND ${SAME_RENDER} ${GLSKIN_BIN} ${CMAKE_CURRENT_BINARY_DIR}/same dqs_rest "${fixed_view} --animation none"
+          "--skinning lbs" "--skinning dqs")
+if(Python3_FOUND)
+  add_test(NAME app_pose_dqs_rest_pose_is_lbs
+    COMMAND ${Python3_EXECUTABLE} ${POSE_CHECK} same ${GLSKIN_BIN} ${TENTACLE}
+            "--animation none" "--animation none --skinning dqs" 1e-6)
+endif()
+list(APPEND more_bad "skinning_unknown|--skinning cpu|render^${TENTACLE}^--skinning^cpu"
+                     "crowd_option_without_crowd|needs --crowd|render^${TENTACLE}^--crowd-spacing^2"
+                     "crowd_bad_count|--crowd|render^${TENTACLE}^--crowd^many")
+foreach(case IN LISTS more_bad)
+  string(REPLACE "|" ";" parts "${case}")
+  list(GET parts 0 name)
+  list(GET parts 1 expected)
+  list(GET parts 2 joined_args)
+  string(REPLACE "^" ";" command_args "${joined_args}")
+  add_test(NAME app_rejects_${name} COMMAND ${EXPECT_FAILURE} 2 "${expected}" ${GLSKIN_BIN} ${command_args})
+endforeach()
