@@ -93,13 +93,7 @@ std::vector<Out> read(const Document& doc, int index, Convert convert) {
   const std::string type = type_string(a.type);
   const int n = type_components(type);
   const uint64_t element = element_size(type, a.componentType);
-  const uint64_t bytes = uint64_t(a.count) * uint64_t(n) * sizeof(Out);
-  if (bytes > doc.max_decoded_bytes - std::min(doc.decoded_bytes, doc.max_decoded_bytes))
-    fail(ptr("/accessors", size_t(index)),
-         "decoding needs " + std::to_string(bytes) + " more bytes, past the limit of " +
-             std::to_string(doc.max_decoded_bytes) + " for this file (" + std::to_string(doc.decoded_bytes) +
-             " already decoded); the file claims far more data than it holds");
-  doc.decoded_bytes += bytes;
+  charge_decoded(doc, ptr("/accessors", size_t(index)), uint64_t(a.count) * uint64_t(n) * sizeof(Out));
   std::vector<Out> out(a.count * n, Out{});
 
   auto read_element = [&](const uint8_t* src, size_t dst) {
@@ -140,6 +134,15 @@ uint64_t decode_budget(uint64_t input_bytes) {
   constexpr uint64_t kFloor = uint64_t(64) << 20;
   constexpr uint64_t kPerInputByte = 32;
   return kFloor + kPerInputByte * input_bytes;
+}
+
+void charge_decoded(const Document& doc, const std::string& at, uint64_t bytes) {
+  if (bytes > doc.max_decoded_bytes - std::min(doc.decoded_bytes, doc.max_decoded_bytes))
+    fail(at, "decoding needs " + std::to_string(bytes) + " more bytes, past the limit of " +
+                 std::to_string(doc.max_decoded_bytes) + " for this file (" +
+                 std::to_string(doc.decoded_bytes) +
+                 " already decoded); the file claims far more data than it holds");
+  doc.decoded_bytes += bytes;
 }
 
 AccessorInfo accessor_info(const Document& doc, int accessor) {

@@ -26,6 +26,9 @@ struct Document {
 // attribute is decoded about twice), far below what a forged count asks for.
 uint64_t decode_budget(uint64_t input_bytes);
 
+// Charges `bytes` against doc's budget; fails at `at` when they do not fit.
+void charge_decoded(const Document& doc, const std::string& at, uint64_t bytes);
+
 struct AccessorInfo {
   int component_type = 0;
   int components = 0;  // per element

@@ -167,6 +167,10 @@ void decode_nodes(const Document& doc, scene::Asset& asset) {
   for (size_t n = 0; n < asset.nodes.size(); ++n) {
     const scene::Node& node = asset.nodes[n];
     const std::string at = ptr("/nodes", n);
+    // Every node that instances a mesh carries its own morph weights in the pose (nodes x targets
+    // floats), which a small file can make huge: they count against the decode budget.
+    if (node.mesh >= 0)
+      charge_decoded(doc, ptr(at, "mesh"), asset.meshes[node.mesh].weights.size() * sizeof(float));
     if (node.mesh >= 0 && !node.weights.empty() &&
         node.weights.size() != asset.meshes[node.mesh].weights.size())
       fail(ptr(at, "weights"), std::to_string(node.weights.size()) + " weights but mesh " +

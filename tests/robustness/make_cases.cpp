@@ -1,5 +1,6 @@
 // Writes the generated robustness inputs into the folder given as argv[1] (too big, or too regular,
-// to commit): a 100 000-level node chain with a skinned, animated triangle at its end.
+// to commit): a 100 000-level node chain with a skinned, animated triangle at its end, and a file
+// whose nodes x morph targets would be out of proportion to its size.
 #include <nlohmann/json.hpp>
 
 #include <cstdint>
@@ -83,6 +84,28 @@ json deep_chain() {
   return doc;
 }
 
+// One mesh with kWide morph targets instanced by kWide nodes: 130 kB of JSON whose pose would hold
+// kWide x kWide morph weights (100 MB). The loader must refuse it, not the evaluator allocate it.
+constexpr int kWide = 5000;
+
+json wide_morph() {
+  json doc;
+  doc["asset"] = {{"version", "2.0"}};
+  const std::vector<uint8_t> bin(12, 0);
+  doc["buffers"] = json::array({{{"byteLength", 12}, {"uri", data_uri(bin)}}});
+  doc["bufferViews"] = json::array({{{"buffer", 0}, {"byteLength", 12}}});
+  doc["accessors"] =
+      json::array({{{"bufferView", 0}, {"componentType", 5126}, {"count", 1}, {"type", "VEC3"}}});
+  json targets = json::array();
+  for (int t = 0; t < kWide; ++t) targets.push_back({{"POSITION", 0}});
+  doc["meshes"] = json::array(
+      {{{"primitives", json::array({{{"attributes", {{"POSITION", 0}}}, {"targets", targets}}})}}});
+  json nodes = json::array();
+  for (int n = 0; n < kWide; ++n) nodes.push_back({{"mesh", 0}});
+  doc["nodes"] = std::move(nodes);
+  return doc;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -93,5 +116,6 @@ int main(int argc, char** argv) {
   const std::filesystem::path dir = argv[1];
   std::filesystem::create_directories(dir);
   std::ofstream(dir / "deep_chain.gltf") << deep_chain().dump();
+  std::ofstream(dir / "wide_morph.gltf") << wide_morph().dump();
   return 0;
 }

@@ -1,6 +1,7 @@
 // The generated 100 000-level node chain (make_cases.cpp) loads, evaluates and skins in-process with
 // the right numbers: the chain's end is at y = 1 at rest, and node 1's quarter turn about +Z carries
 // it to x = -1. Nothing on the way may recurse per level (a stack overflow would crash the test).
+// Also the wide-morph file: nodes x morph targets past the decode budget is refused.
 #include "anim/evaluator.hpp"
 #include "gltf/load.hpp"
 #include "skin/lbs.hpp"
@@ -40,6 +41,16 @@ TEST(RobustnessDeepChain, LoadsEvaluatesAndSkins) {
     EXPECT_NEAR(positions[0].x, expected_tip[i].x, tolerance) << "t = " << i;
     EXPECT_NEAR(positions[0].y, expected_tip[i].y, tolerance) << "t = " << i;
   }
+}
+
+// 5000 nodes instancing a mesh with 5000 morph targets: a small file, a huge pose. Refused by the
+// decode budget at the first node past it.
+TEST(RobustnessWideMorph, IsRefusedBeforeThePoseIsAllocated) {
+  scene::Asset asset;
+  const std::string path = std::string(GLSKIN_ROBUSTNESS_GENERATED) + "/wide_morph.gltf";
+  const std::string error = gltf::load(path, asset);
+  EXPECT_EQ(error.rfind(path + ": /nodes/", 0), 0u) << error;
+  EXPECT_NE(error.find("/mesh: decoding needs 20000 more bytes"), std::string::npos) << error;
 }
 
 }  // namespace
