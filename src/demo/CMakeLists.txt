@@ -13,5 +13,9 @@ add_library(glskin_demo STATIC
   demo_speed.cpp
   demo_path_frames.cpp
   demo_rotation.cpp
+  ik_arm.cpp
+  demo_ik.cpp
+  twist_arm.cpp
+  demo_twist.cpp
 )
-target_link_libraries(glskin_demo PUBLIC glskin_gpu glskin_math glskin_anim_path glskin_anim glskin_image)
+target_link_libraries(glskin_demo PUBLIC glskin_gpu glskin_math glskin_anim_path glskin_anim glskin_anim_ik glskin_skin glskin_image)

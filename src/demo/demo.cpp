@@ -12,6 +12,11 @@ const std::vector<Demo>& all_demos() {
        12.0f, true, 1.5f, build_path_frames},
       {"rotation", "orientation trails between keys: Euler angles, slerp, squad; gimbal lock vs slerp", 4.0f,
        false, 1.3f, build_rotation},
+      {"ik",
+       "an arm reaching a target on a figure-eight: CCD, FABRIK, Jacobian transpose / pinv / DLS, two-bone",
+       4.0f, true, 1.0f, build_ik},
+      {"twist", "a limb twisted and bent: linear blend skinning (candy wrapper) vs dual-quaternion skinning",
+       4.0f, false, 3.6f, build_twist},
   };
   return kDemos;
 }

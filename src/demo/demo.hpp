@@ -32,5 +32,7 @@ void build_curves(float time, float aspect, DemoScene& scene);
 void build_speed(float time, float aspect, DemoScene& scene);
 void build_path_frames(float time, float aspect, DemoScene& scene);
 void build_rotation(float time, float aspect, DemoScene& scene);
+void build_ik(float time, float aspect, DemoScene& scene);
+void build_twist(float time, float aspect, DemoScene& scene);
 
 }  // namespace glskin::demo

@@ -18,7 +18,7 @@ set(DEMO_OUT ${CMAKE_CURRENT_BINARY_DIR}/demo-out)
 # --list names every demo, one line each.
 add_test(NAME demo_list COMMAND ${GLSKIN_BIN} demo --list)
 set_tests_properties(demo_list PROPERTIES
-  PASS_REGULAR_EXPRESSION "curves [^\n]+\nspeed [^\n]+\npath-frames [^\n]+\nrotation [^\n]+\n")
+  PASS_REGULAR_EXPRESSION "curves [^\n]+\nspeed [^\n]+\npath-frames [^\n]+\nrotation [^\n]+\nik [^\n]+\ntwist [^\n]+\n")
 
 # Bad usage: exit 2 and one line on stderr naming the problem. NAME|TEXT|ARGUMENTS separated by ^.
 file(MAKE_DIRECTORY ${DEMO_OUT})

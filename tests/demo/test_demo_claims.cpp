@@ -1,8 +1,10 @@
 // What the demo pictures claim, checked on the numbers behind them: the gimbal-lock keys really pass
 // through the lock and are close as rotations; slerp turns at a constant rate and squad passes
 // through every key; the speed rows space their markers as their legend says. No GL.
+#include "demo/ik_arm.hpp"
 #include "demo/orientation_paths.hpp"
 #include "demo/speed_timing.hpp"
+#include "demo/twist_arm.hpp"
 #include "math/euler.hpp"
 #include "math/quaternion.hpp"
 
@@ -88,6 +90,49 @@ TEST(DemoSpeed, EasedRowBunchesAtBothEnds) {
   EXPECT_LT(gaps.back(), 0.3f * middle);
   // Cruising: constant speed between the ease-in and ease-out times.
   EXPECT_NEAR(gaps[8], gaps[11], 1e-4f);
+}
+
+// The ik demo's arm keeps its bone lengths and every solver but the Jacobian transpose reaches the
+// target all round its path (CCD to within 0.5% of the reach: it slows down near the end); the path
+// stays within reach.
+TEST(DemoIk, SolversFollowTheTargetAllRoundThePath) {
+  using anim::ik::Solver;
+  const IkArm arm4(4), arm2(2);
+  for (int i = 0; i < 24; ++i) {
+    const glm::vec3 target = ik_target_path(kIkDuration * static_cast<float>(i) / 24.0f);
+    EXPECT_LT(glm::distance(target, kIkRoot), 0.95f * kIkReach);
+    for (Solver solver :
+         {Solver::Ccd, Solver::Fabrik, Solver::JacobianPseudoInverse, Solver::JacobianDls, Solver::TwoBone}) {
+      const IkSolve s = (solver == Solver::TwoBone ? arm2 : arm4).solve(solver, target);
+      const float tolerance = solver == Solver::Ccd ? 5e-3f * kIkReach : 1e-3f;
+      EXPECT_TRUE(solver == Solver::Ccd || s.result.reached) << anim::ik::solver_name(solver) << " at " << i;
+      EXPECT_LT(glm::distance(s.joints.back(), target), tolerance)
+          << anim::ik::solver_name(solver) << " at " << i;
+      for (size_t j = 0; j + 1 < s.joints.size(); ++j)
+        EXPECT_NEAR(glm::distance(s.joints[j], s.joints[j + 1]),
+                    kIkReach / static_cast<float>(s.joints.size() - 1), 1e-4f);
+    }
+  }
+}
+
+TEST(DemoIk, TwoBoneIsOneIterationAndTheTransposeTakesTheMost) {
+  using anim::ik::Solver;
+  const glm::vec3 target = ik_target_path(1.0f);
+  const IkArm arm4(4), arm2(2);
+  EXPECT_LE(arm2.solve(Solver::TwoBone, target).result.iterations, 1);
+  const int transpose = arm4.solve(Solver::JacobianTranspose, target).result.iterations;
+  for (Solver solver : {Solver::Ccd, Solver::Fabrik, Solver::JacobianPseudoInverse, Solver::JacobianDls})
+    EXPECT_GT(transpose, arm4.solve(solver, target).result.iterations) << anim::ik::solver_name(solver);
+}
+
+// The twist demo: twisted half a turn, LBS collapses the joint's ring onto the bone (candy wrapper)
+// while DQS keeps its radius; bent, LBS thins the joint and DQS again keeps the radius.
+TEST(DemoTwist, LbsCollapsesAndDqsKeepsTheRadius) {
+  EXPECT_LT(skin_limb(Skinning::Lbs, 180.0f, 0.0f).joint_ring_radius, 0.02f * kTwistRadius);
+  EXPECT_NEAR(skin_limb(Skinning::Dqs, 180.0f, 0.0f).joint_ring_radius, kTwistRadius, 1e-3f);
+  EXPECT_LT(skin_limb(Skinning::Lbs, 0.0f, 120.0f).joint_ring_radius, 0.9f * kTwistRadius);
+  EXPECT_NEAR(skin_limb(Skinning::Dqs, 0.0f, 120.0f).joint_ring_radius, kTwistRadius, 1e-3f);
+  EXPECT_NEAR(skin_limb(Skinning::Lbs, 0.0f, 0.0f).joint_ring_radius, kTwistRadius, 1e-5f);
 }
 
 }  // namespace
