@@ -1,6 +1,7 @@
 // glskin view: the interactive viewer (src/viewer); this file only parses the command line.
 #include "app/cli.hpp"
 #include "app/commands.hpp"
+#include "viewer/blend_mixer.hpp"
 #include "viewer/viewer.hpp"
 
 #include <cstdio>
@@ -23,6 +24,10 @@ const CommandSpec kSpec = {
         {"background", "RRGGBB", "background colour, sRGB hex (default 30343c, as render)"},
         {"demo", "NAME", "show a lecture demo instead of a model (see glskin demo --list)"},
         {"time", "T", "start paused at T seconds (as render --time)"},
+        {"blend-weights", "W0,W1,...",
+         "start in blend mode: clip i at weight Wi (normalized; as render --blend CLIP:W,...)"},
+        {"ik-chain", "ROOT,TIP", "start with IK on the joint chain ROOT..TIP (as render --ik-chain)"},
+        {"ik-target", "X,Y,Z", "the IK target, world space (as render --ik-target)"},
         {"exit-after-frames", "N", "render N frames, then exit 0 (scripting and tests)"},
         {"screenshot", "PATH",
          "write the last frame's back buffer to PATH before the swap (implies "
@@ -65,6 +70,14 @@ int run_view(const Args& args) {
     if (!parse_float(*t, time)) return fail_usage("view", "--time " + *t + ": expected a time in seconds");
     options.time = time;
   }
+  if (auto w = opt.value("blend-weights"); w && !viewer::parse_weights(*w, options.blend_weights))
+    return fail_usage("view", "--blend-weights " + *w + ": expected weights W0,W1,... (numbers >= 0)");
+  options.ik_chain = opt.value_or("ik-chain", "");
+  if (auto t = opt.value("ik-target");
+      t && (!parse_float_list(*t, options.ik_target) || options.ik_target.size() != 3))
+    return fail_usage("view", "--ik-target " + *t + ": expected X,Y,Z");
+  if (options.ik_chain.empty() != options.ik_target.empty())
+    return fail_usage("view", "inverse kinematics needs both --ik-chain and --ik-target");
   if (auto n = opt.value("exit-after-frames");
       n && (!parse_int(*n, options.exit_after_frames) || options.exit_after_frames < 1))
     return fail_usage("view", "--exit-after-frames " + *n + ": expected a frame count of 1 or more");

@@ -10,6 +10,7 @@ add_library(glskin_viewer STATIC
   glfw_window.cpp
   orbit_camera.cpp
   playback.cpp
+  blend_mixer.cpp
   model_state.cpp
   skeleton_overlay.cpp
   normals_overlay.cpp
@@ -19,7 +20,7 @@ add_library(glskin_viewer STATIC
   viewer.cpp
 )
 target_link_libraries(glskin_viewer
-  PUBLIC glskin_options glskin_gltf glskin_anim glskin_skin glskin_gpu glskin_context glskin_image
+  PUBLIC glskin_options glskin_gltf glskin_anim glskin_anim_blend glskin_anim_ik glskin_skin glskin_gpu glskin_context glskin_image
   PRIVATE glfw PkgConfig::IMGUI
 )
 # The lecture demos (`view --demo NAME`) when their library is part of the build (src/demo is added

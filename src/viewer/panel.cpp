@@ -1,5 +1,7 @@
 #include "viewer/panel.hpp"
 
+#include "anim/ik/ik.hpp"
+
 #include <imgui.h>
 #include <imgui_stdlib.h>
 #include <glm/gtc/quaternion.hpp>
@@ -81,7 +83,24 @@ void transport(Playback& playback) {
   timeline(playback);
 }
 
-void animation_section(const Model& model, Playback& playback, Actions& actions) {
+// Blend mode: a weight per clip, all sampled at the playback time (each wrapped at its own length).
+void blend_weights(ViewState& state, const scene::Asset& asset) {
+  ImGui::Checkbox("Blend", &state.blend);
+  if (!state.blend) return;
+  char label[96];
+  for (size_t i = 0; i < state.blend_weights.size() && i < asset.animations.size(); ++i) {
+    const std::string& name = asset.animations[i].name;
+    if (name.empty())
+      std::snprintf(label, sizeof label, "animation %zu##blend%zu", i, i);
+    else
+      std::snprintf(label, sizeof label, "%s##blend%zu", name.c_str(), i);
+    ImGui::SetNextItemWidth(-110.0f);
+    ImGui::SliderFloat(label, &state.blend_weights[i], 0.0f, 1.0f, "%.2f");
+  }
+  ImGui::TextDisabled("weights are normalized; all 0 = rest pose");
+}
+
+void animation_section(ViewState& state, const Model& model, Playback& playback, Actions& actions) {
   const scene::Asset& asset = *model.asset;
   const int current = playback.animation();
   const char* preview = current < 0 ? "(none)" : asset.animations[current].name.c_str();
@@ -105,6 +124,64 @@ void animation_section(const Model& model, Playback& playback, Actions& actions)
   }
   transport(playback);
   ImGui::Text("%.3f / %.3f s, %zu keys", playback.time(), playback.end(), playback.key_times().size());
+  blend_weights(state, asset);
+}
+
+// A combo of the model's joints; `node` is a node index (-1 = none yet). True when it changed.
+bool joint_combo(const char* id, const Model& model, int& node) {
+  const scene::Asset& asset = *model.asset;
+  char label[96];
+  const char* preview = node >= 0 ? node_label(asset, node, label) : "(pick a joint)";
+  bool changed = false;
+  ImGui::SetNextItemWidth(-60.0f);
+  if (ImGui::BeginCombo(id, preview)) {
+    for (int joint : model.joint_nodes)
+      if (ImGui::Selectable(node_label(asset, joint, label), joint == node)) {
+        changed = joint != node;
+        node = joint;
+      }
+    ImGui::EndCombo();
+  }
+  return changed;
+}
+
+// IK on top of the animation: the chain (root, tip), the solver, the weight, the target (ctrl + left
+// drag in the view, or typed) and how the last solve went.
+void ik_section(ViewState& state, const Model& model, Actions& actions) {
+  ViewState::Ik& ik = state.ik;
+  if (ImGui::Checkbox("enable IK", &ik.enabled) && ik.enabled && ik.root < 0 && !model.joint_nodes.empty()) {
+    ik.root = model.joint_nodes.front();
+    ik.tip = model.joint_nodes.back();
+    actions.ik_chain = true;
+  }
+  if (joint_combo("root", model, ik.root)) actions.ik_chain = true;
+  if (joint_combo("tip", model, ik.tip)) actions.ik_chain = true;
+  static constexpr anim::ik::Solver kSolvers[] = {anim::ik::Solver::TwoBone,
+                                                  anim::ik::Solver::Ccd,
+                                                  anim::ik::Solver::Fabrik,
+                                                  anim::ik::Solver::JacobianTranspose,
+                                                  anim::ik::Solver::JacobianPseudoInverse,
+                                                  anim::ik::Solver::JacobianDls};
+  ImGui::SetNextItemWidth(-60.0f);
+  if (ImGui::BeginCombo("solver", ik.solver < 0 ? "default" : anim::ik::solver_name(kSolvers[ik.solver]))) {
+    if (ImGui::Selectable("default", ik.solver < 0)) ik.solver = -1;
+    for (anim::ik::Solver solver : kSolvers)
+      if (ImGui::Selectable(anim::ik::solver_name(solver), ik.solver == static_cast<int>(solver)))
+        ik.solver = static_cast<int>(solver);
+    ImGui::EndCombo();
+  }
+  ImGui::SetNextItemWidth(-60.0f);
+  ImGui::SliderFloat("weight", &ik.weight, 0.0f, 1.0f, "%.2f");
+  ImGui::SetNextItemWidth(-60.0f);
+  if (ImGui::DragFloat3("target", &ik.target.x, 0.01f)) ik.has_target = true;
+  ImGui::TextDisabled("ctrl + left drag moves the target");
+  if (!ik.error.empty()) {
+    ImGui::PushStyleColor(ImGuiCol_Text, kErrorColor);
+    ImGui::TextWrapped("%s", ik.error.c_str());
+    ImGui::PopStyleColor();
+  } else if (ik.enabled) {
+    ImGui::Text("%d iterations, error %.5f%s", ik.iterations, ik.distance, ik.reached ? " (reached)" : "");
+  }
 }
 
 void display_section(ViewState& state) {
@@ -202,7 +279,9 @@ void draw_panel(ViewState& state, const Model& model, Playback& playback, const 
     if (ImGui::CollapsingHeader("Demo", ImGuiTreeNodeFlags_DefaultOpen)) demo_section(*demo, playback);
   } else if (model.asset) {
     if (ImGui::CollapsingHeader("Animation", ImGuiTreeNodeFlags_DefaultOpen))
-      animation_section(model, playback, actions);
+      animation_section(state, model, playback, actions);
+    if (ImGui::CollapsingHeader("IK", state.ik.enabled ? ImGuiTreeNodeFlags_DefaultOpen : 0))
+      ik_section(state, model, actions);
     if (ImGui::CollapsingHeader("Display", ImGuiTreeNodeFlags_DefaultOpen)) display_section(state);
     if (ImGui::CollapsingHeader("Joint", ImGuiTreeNodeFlags_DefaultOpen)) joint_section(state, model, pose);
   }
@@ -225,6 +304,7 @@ void draw_help(ViewState& state) {
       {"right / middle drag, shift+left", "pan"},
       {"wheel", "zoom"},
       {"left click", "pick the nearest joint"},
+      {"ctrl + left drag", "move the IK target (IK section)"},
       {"F", "frame all"},
       {"Space", "play / pause"},
       {"Left / Right", "step one frame (1/30 s)"},

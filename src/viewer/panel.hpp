@@ -1,5 +1,5 @@
-// The Dear ImGui panel (file, animation, display, joint, stats) and the help overlay. Called between
-// ImGui::NewFrame and ImGui::Render; turns clicks into ViewState edits and Actions.
+// The Dear ImGui panel (file, animation and blend weights, IK, display, joint, stats) and the help overlay.
+// Called between ImGui::NewFrame and ImGui::Render; turns clicks into ViewState edits and Actions.
 #pragma once
 
 #include "anim/pose.hpp"

@@ -2,6 +2,8 @@
 // last frame and the messages. The app loop owns it; the panel and the key bindings edit it.
 #pragma once
 
+#include <glm/glm.hpp>
+
 #include <string>
 #include <vector>
 
@@ -30,6 +32,23 @@ struct ViewState {
   SkinningMethod skinning = SkinningMethod::Linear;
   int selected_joint = -1;  // index into Model::joint_nodes
   bool vsync = true;
+  // Blend mode: every clip at once, weighted (viewer::BlendMixer); one weight per clip of the file.
+  bool blend = false;
+  std::vector<float> blend_weights;
+  // Inverse kinematics on top of the animation (or blend): the chain follows a target the user drags
+  // (ctrl + left drag in the view).
+  struct Ik {
+    bool enabled = false;
+    int root = -1, tip = -1;  // node indices (the panel offers the joints)
+    int solver = -1;          // an anim::ik::Solver, -1 = the CLI's default (two-bone for 3 joints, else DLS)
+    float weight = 1.0f;
+    glm::vec3 target{0.0f};
+    bool has_target = false;  // false: the target starts at the tip joint when the chain is made
+    std::string error;        // the chain's problem (the tip does not descend from the root, ...)
+    int iterations = 0;       // of the last solve
+    float distance = 0.0f;    // tip → target after the last solve, world units
+    bool reached = false;
+  } ik;
 
   Stats stats;
   std::string path_field;  // the panel's file path text
@@ -53,6 +72,7 @@ struct Actions {
   bool screenshot = false;
   bool set_vsync = false;     // apply ViewState::vsync
   int select_animation = -2;  // -2 = no change, -1 = none, else an index
+  bool ik_chain = false;      // rebuild the IK chain from ViewState::ik root and tip
 };
 
 }  // namespace glskin::viewer

@@ -1,10 +1,14 @@
 // The app loop: events → playback → evaluate → draw (mesh, overlays) → blit → panel → screenshot → swap.
 #include "viewer/viewer.hpp"
 
+#include "anim/ik/chain.hpp"
+#include "anim/ik/ik.hpp"
 #include "gpu/debug_lines.hpp"
 #include "gpu/gl_api.hpp"
 #include "gpu/renderer.hpp"
 #include "image/png_io.hpp"
+#include "skin/bounds.hpp"
+#include "viewer/blend_mixer.hpp"
 #include "viewer/demo_view.hpp"
 #include "viewer/glfw_window.hpp"
 #include "viewer/model_state.hpp"
@@ -28,6 +32,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <limits>
 #include <vector>
 
 namespace glskin::viewer {
@@ -74,6 +79,10 @@ class App {
   void press_scripted_keys();
   void handle_mouse();
   void draw_frame();
+  const anim::Pose& evaluate_pose();
+  bool ik_active() const { return state_.ik.enabled && ik_ready_ && model_.asset; }
+  void build_ik_chain();
+  void drag_ik_target(double x, double y);
   bool write_screenshot(const std::string& path);
   void update_stats(double now);
 
@@ -90,6 +99,11 @@ class App {
 
   Model model_;
   Playback playback_;
+  BlendMixer mixer_;
+  anim::ik::Chain ik_chain_;
+  anim::ik::Workspace ik_workspace_;
+  bool ik_ready_ = false;
+  bool ik_dragging_ = false;  // a ctrl + left drag moves the IK target
   OrbitCamera camera_;
   bool camera_touched_ = false;  // false: the camera re-frames when the window's aspect changes
   float model_radius_ = 1.0f;
@@ -216,10 +230,15 @@ bool App::load(const std::string& path, const std::string& animation_text) {
     return false;
   }
   model_ = std::move(next);
+  mixer_.reset(*model_.asset);
+  state_.blend_weights.assign(model_.asset->animations.size(), 0.0f);
+  if (animation >= 0) state_.blend_weights[animation] = 1.0f;
   demo_active_ = false;
   state_.error.clear();
   state_.path_field = path;
   state_.selected_joint = -1;
+  state_.ik = ViewState::Ik{};
+  ik_ready_ = false;
   glfwSetWindowTitle(window_->handle(),
                      ("glskin view: " + std::filesystem::path(path).filename().string()).c_str());
   for (const std::string& warning : model_.asset->warnings)
@@ -231,14 +250,100 @@ bool App::load(const std::string& path, const std::string& animation_text) {
 
 void App::select_animation(int index) {
   playback_.select(*model_.asset, index);
-  pose_ = &model_.evaluator->evaluate(playback_.evaluated_animation(), playback_.time());
+  pose_ = &evaluate_pose();
+}
+
+const anim::Pose& App::evaluate_pose() {
+  anim::Evaluator& evaluator = *model_.evaluator;
+  const bool blend = state_.blend && !playback_.bind_pose && mixer_.ready();
+  if (!ik_active()) {
+    if (blend) return mixer_.evaluate(state_.blend_weights, playback_.time(), evaluator);
+    return evaluator.evaluate(playback_.evaluated_animation(), playback_.time());
+  }
+  // As `render --ik-*`: the solver needs the world matrices above the chain, then works on local TRS.
+  if (blend) {
+    mixer_.evaluate(state_.blend_weights, playback_.time(), evaluator);
+  } else {
+    evaluator.sample_local(playback_.evaluated_animation(), playback_.time());
+    evaluator.update_world();
+  }
+  ViewState::Ik& ik = state_.ik;
+  anim::ik::Target target;
+  target.position = ik.target;
+  anim::ik::Options options;
+  options.weight = ik.weight;
+  const anim::ik::Solver solver =
+      ik.solver >= 0
+          ? static_cast<anim::ik::Solver>(ik.solver)
+          : (ik_chain_.nodes.size() == 3 ? anim::ik::Solver::TwoBone : anim::ik::Solver::JacobianDls);
+  const anim::ik::Result result =
+      anim::ik::solve_pose(ik_chain_, evaluator.mutable_pose(), target, solver, options, ik_workspace_);
+  ik.iterations = result.iterations;
+  ik.distance = result.error;
+  ik.reached = result.reached;
+  return evaluator.finish();
+}
+
+void App::build_ik_chain() {
+  ViewState::Ik& ik = state_.ik;
+  ik_ready_ = false;
+  ik.error.clear();
+  if (!model_.asset || ik.root < 0 || ik.tip < 0) return;
+  anim::ik::Chain chain;
+  if (std::string e = anim::ik::make_chain(*model_.asset, ik.root, ik.tip, chain); !e.empty()) {
+    ik.error = e;
+    return;
+  }
+  ik_chain_ = std::move(chain);
+  ik_workspace_.prepare(ik_chain_.nodes.size());
+  ik_ready_ = true;
+  if (!ik.has_target && pose_ && static_cast<size_t>(ik.tip) < pose_->world.size()) {
+    ik.target = glm::vec3(pose_->world[ik.tip][3]);  // where the tip is now: nothing jumps
+    ik.has_target = true;
+  }
+}
+
+void App::drag_ik_target(double x, double y) {
+  // The cursor's ray meets the plane through the target that faces the camera.
+  int ww = 1, wh = 1;
+  glfwGetWindowSize(window_->handle(), &ww, &wh);
+  const float px = static_cast<float>(x) * width_ / std::max(ww, 1),
+              py = static_cast<float>(y) * height_ / std::max(wh, 1);
+  const gpu::Camera& camera = camera_.camera();
+  const glm::mat4 inverse =
+      glm::inverse(camera.projection(static_cast<float>(view_width_) / std::max(height_, 1)) * camera.view());
+  const float nx = 2.0f * px / std::max(view_width_, 1) - 1.0f, ny = 1.0f - 2.0f * py / std::max(height_, 1);
+  const glm::vec4 a = inverse * glm::vec4(nx, ny, -1.0f, 1.0f), b = inverse * glm::vec4(nx, ny, 1.0f, 1.0f);
+  const glm::vec3 from = glm::vec3(a) / a.w, dir = glm::vec3(b) / b.w - from;
+  const glm::vec3 normal = glm::normalize(camera.target - camera.eye);
+  const float along = glm::dot(dir, normal);
+  if (std::fabs(along) < 1e-8f) return;
+  const float t = glm::dot(state_.ik.target - from, normal) / along;
+  if (std::isfinite(t)) state_.ik.target = from + t * dir;
 }
 
 void App::frame_all() {
   glm::vec3 lo(0.0f), hi(0.0f);
   // As `render --camera auto`: the bounds over the whole clip on show (the rest pose when the bind
-  // pose is on); nothing to bound frames the origin.
-  if (!model_bounds(model_, playback_.evaluated_animation(), lo, hi)) lo = hi = glm::vec3(0.0f);
+  // pose is on); nothing to bound frames the origin. A blend of one clip is that clip; a blend of
+  // several is framed as `render --blend` frames it: the blended pose on show.
+  int animation = playback_.evaluated_animation();
+  bool blended = false;
+  if (state_.blend && !playback_.bind_pose) {
+    animation = single_clip(state_.blend_weights);
+    blended = animation < 0 && std::any_of(state_.blend_weights.begin(), state_.blend_weights.end(),
+                                           [](float w) { return w > anim::kBlendThreshold; });
+  }
+  bool any = false;
+  if (ik_active()) blended = true;  // as `render --ik-*` frames it: the solved pose on show
+  if (blended) {
+    lo = glm::vec3(std::numeric_limits<float>::infinity());
+    hi = -lo;
+    any = skin::extend_bounds(*model_.asset, model_.scene, evaluate_pose(), lo, hi);
+  } else {
+    any = model_bounds(model_, animation, lo, hi);
+  }
+  if (!any) lo = hi = glm::vec3(0.0f);
   camera_.frame(lo, hi, height_ > 0 ? static_cast<float>(view_width_) / height_ : 1.0f);
   model_radius_ = std::max(0.5f * glm::length(hi - lo), 1e-3f);
   camera_touched_ = false;
@@ -343,12 +448,15 @@ void App::handle_mouse() {
         press_x_ = last_x_ = x;
         press_y_ = last_y_ = y;
         dragged_ = false;
+        ik_dragging_ = button == GLFW_MOUSE_BUTTON_LEFT && ik_active() &&
+                       (glfwGetKey(w, GLFW_KEY_LEFT_CONTROL) == GLFW_PRESS ||
+                        glfwGetKey(w, GLFW_KEY_RIGHT_CONTROL) == GLFW_PRESS);
         break;
       }
     return;
   }
   if (glfwGetMouseButton(w, drag_button_) == GLFW_RELEASE) {
-    if (!dragged_ && drag_button_ == GLFW_MOUSE_BUTTON_LEFT && model_.asset && pose_) {
+    if (!dragged_ && !ik_dragging_ && drag_button_ == GLFW_MOUSE_BUTTON_LEFT && model_.asset && pose_) {
       // Cursor coordinates are in window units; scale them to framebuffer pixels for the pick.
       int ww = 1, wh = 1;
       glfwGetWindowSize(w, &ww, &wh);
@@ -361,6 +469,13 @@ void App::handle_mouse() {
                                          static_cast<float>(y) * sy, kPickPixels);
     }
     drag_button_ = -1;
+    ik_dragging_ = false;
+    return;
+  }
+  if (ik_dragging_) {
+    if (x != last_x_ || y != last_y_) drag_ik_target(x, y);
+    last_x_ = x;
+    last_y_ = y;
     return;
   }
   const double dx = x - last_x_, dy = y - last_y_;
@@ -419,7 +534,7 @@ void App::draw_frame() {
   } else if (model_.asset) {
     using Clock = std::chrono::steady_clock;
     const auto t0 = Clock::now();
-    pose_ = &model_.evaluator->evaluate(playback_.evaluated_animation(), playback_.time());
+    pose_ = &evaluate_pose();
     state_.stats.evaluate_us = std::chrono::duration<double, std::micro>(Clock::now() - t0).count();
 
     // Wireframe is a raster state around the mesh draw; Renderer clears with glClear, which
@@ -437,10 +552,25 @@ void App::draw_frame() {
                    *normal_lines_);
       normal_lines_->draw(vp, false, 1.0f);
     }
-    if ((state_.show_skeleton || state_.selected_joint >= 0) && !options_.no_ui) {
+    const bool skeleton = state_.show_skeleton || state_.selected_joint >= 0;
+    const bool ik_marker = ik_active() && state_.ik.has_target;
+    if ((skeleton || ik_marker) && !options_.no_ui) {
       skeleton_lines_->clear();
-      add_skeleton(model_, *pose_, state_.selected_joint, 0.08f * model_radius_, state_.show_axes,
-                   *skeleton_lines_);
+      if (skeleton)
+        add_skeleton(model_, *pose_, state_.selected_joint, 0.08f * model_radius_, state_.show_axes,
+                     *skeleton_lines_);
+      if (ik_marker) {
+        // The target: a cross and a point (ctrl + left drag moves it), and a line from the tip to it.
+        const glm::vec3 p = state_.ik.target, orange(1.0f, 0.55f, 0.1f);
+        const float r = 0.06f * model_radius_;
+        for (int axis = 0; axis < 3; ++axis) {
+          glm::vec3 d(0.0f);
+          d[axis] = r;
+          skeleton_lines_->add_line(p - d, p + d, orange);
+        }
+        skeleton_lines_->add_point(p, orange);
+        skeleton_lines_->add_line(glm::vec3(pose_->world[ik_chain_.nodes.back()][3]), p, glm::vec3(0.6f));
+      }
       skeleton_lines_->draw(vp, true, 7.0f);
     }
   } else {
@@ -494,6 +624,32 @@ int App::run() {
   if (options_.time) {
     playback_.playing = false;
     playback_.set_time(*options_.time);
+  }
+  if (!options_.blend_weights.empty() && model_.asset) {
+    const size_t n = state_.blend_weights.size();
+    for (size_t i = 0; i < n; ++i)
+      state_.blend_weights[i] = i < options_.blend_weights.size() ? options_.blend_weights[i] : 0.0f;
+    state_.blend = true;
+    frame_all();  // at the time on show: a blend of several clips is framed as it looks then
+  }
+  if (!options_.ik_chain.empty() && model_.asset) {
+    const size_t comma = options_.ik_chain.find(',');
+    anim::ik::Chain chain;
+    std::string e = comma == std::string::npos
+                        ? "expected ROOT_JOINT,TIP_JOINT"
+                        : anim::ik::find_chain(*model_.asset, options_.ik_chain.substr(0, comma),
+                                               options_.ik_chain.substr(comma + 1), chain);
+    if (!e.empty()) {
+      std::fprintf(stderr, "glskin view: --ik-chain %s: %s\n", options_.ik_chain.c_str(), e.c_str());
+      return 2;
+    }
+    state_.ik.root = chain.nodes.front();
+    state_.ik.tip = chain.nodes.back();
+    state_.ik.target = glm::vec3(options_.ik_target[0], options_.ik_target[1], options_.ik_target[2]);
+    state_.ik.has_target = true;
+    state_.ik.enabled = true;
+    build_ik_chain();
+    frame_all();  // as render frames an IK pose: the solved pose on show
   }
   last_time_ = fps_time_ = glfwGetTime();
   for (int frame = 0; !quit_ && !window_->should_close(); ++frame) {
@@ -556,6 +712,7 @@ int App::run() {
     if (actions_.set_vsync) window_->set_vsync(state_.vsync);
     if (actions_.frame_all && model_.asset) frame_all();
     if (actions_.open_path) load(state_.path_field, "");
+    if (actions_.ik_chain) build_ik_chain();
     if (actions_.select_animation != -2 && model_.asset) {
       select_animation(actions_.select_animation);
       playback_.playing = true;

@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace glskin::viewer {
 
@@ -23,6 +24,10 @@ struct ViewerOptions {
   int then_width = 0, then_height = 0;  // > 0: after the first frame, resize the window to this
   bool no_ui = false;                   // no panel, no help: the picture `render` makes
   bool quiet = false;
+  // Blend and IK at the start, as `glskin render --blend` and `--ik-chain/--ik-target`:
+  std::vector<float> blend_weights;  // non-empty: start in blend mode with these clip weights
+  std::string ik_chain;              // "ROOT,TIP" joint names: start with IK on (as render --ik-chain)
+  std::vector<float> ik_target;      // X,Y,Z (as render --ik-target)
 };
 
 // Runs the viewer until the window closes (or the scripted frames are done). Returns the exit code:

@@ -38,6 +38,18 @@ viewer_test(resize_to_odd_size resize ${GLSKIN_BIN} ${VIEWER_OUT} ${TENTACLE} 25
 viewer_test(key_home_rewinds keys ${GLSKIN_BIN} ${VIEWER_OUT} ${TENTACLE} 256x256 1.2 ^ 0)
 viewer_test(key_b_bind_pose keys ${GLSKIN_BIN} ${VIEWER_OUT} ${TENTACLE} 256x256 1.2 BF 0 --animation none)
 viewer_test(key_steps_back keys ${GLSKIN_BIN} ${VIEWER_OUT} ${TENTACLE} 256x256 0.7 << 0.6333333)
+# Blend mode (--blend-weights, one weight per clip): one clip at 1 is that clip; two at 0.5 are render --blend.
+viewer_test(blend_weights_one_clip scripted ${GLSKIN_BIN} ${VIEWER_OUT} blend_1_0 ${TENTACLE} 256x256 0.7
+            --blend-weights 1,0 -- --animation 0)
+viewer_test(blend_weights_half_half scripted ${GLSKIN_BIN} ${VIEWER_OUT} blend_half ${TENTACLE} 256x256 0.7
+            --blend-weights 0.5,0.5 -- --blend wave:0.5,curl:0.5)
+viewer_test(blend_weights_past_a_clip_end scripted ${GLSKIN_BIN} ${VIEWER_OUT} blend_late ${TENTACLE} 300x200 2.9
+            --blend-weights 0.3,0.7 -- --blend wave:0.3,curl:0.7)
+# IK from the start (--ik-chain/--ik-target): the solved pose is render's with the same options.
+viewer_test(ik_two_bone_matches_render scripted ${GLSKIN_BIN} ${VIEWER_OUT} ik_two_bone ${TENTACLE} 256x256 0.4
+            --ik-chain Joint2,Joint4 --ik-target 0.6,2.6,0.4 -- --ik-chain Joint2,Joint4 --ik-target 0.6,2.6,0.4)
+viewer_test(ik_dls_matches_render scripted ${GLSKIN_BIN} ${VIEWER_OUT} ik_dls ${TENTACLE} 256x256 1.3
+            --ik-chain Joint1,Joint4 --ik-target 1.0,2.5,0.5 -- --ik-chain Joint1,Joint4 --ik-target 1.0,2.5,0.5)
 viewer_test(key_w_wireframe wireframe ${GLSKIN_BIN} ${VIEWER_OUT} ${TENTACLE} 256x256 0.7)
 viewer_test(key_p_screenshots_never_overwrite screenshot_key ${GLSKIN_BIN} ${VIEWER_OUT} ${TENTACLE})
 viewer_test(opens_without_a_model empty ${GLSKIN_BIN} ${VIEWER_OUT})

@@ -1,5 +1,6 @@
 // The viewer's logic without a window: orbit camera, playback clock, screenshot names, joint picking
 // and the model's derived counts.
+#include "viewer/blend_mixer.hpp"
 #include "viewer/model_state.hpp"
 #include "viewer/orbit_camera.hpp"
 #include "viewer/playback.hpp"
@@ -142,6 +143,43 @@ TEST(ViewerModel, BadFileIsAnErrorAndLeavesTheModelAlone) {
   EXPECT_NE(error.find("nothing.gltf"), std::string::npos) << error;
   EXPECT_EQ(m.vertex_count, vertices);
   EXPECT_TRUE(m.asset != nullptr);
+}
+
+TEST(ViewerBlend, ParsesWeights) {
+  std::vector<float> w;
+  ASSERT_TRUE(parse_weights("1,0", w));
+  EXPECT_EQ(w, (std::vector<float>{1.0f, 0.0f}));
+  ASSERT_TRUE(parse_weights("0.25", w));
+  EXPECT_EQ(w, (std::vector<float>{0.25f}));
+  EXPECT_FALSE(parse_weights("", w));
+  EXPECT_FALSE(parse_weights("1,", w));
+  EXPECT_FALSE(parse_weights("1,-2", w));
+  EXPECT_FALSE(parse_weights("a", w));
+}
+
+TEST(ViewerBlend, SingleClip) {
+  EXPECT_EQ(single_clip({0.0f, 1.0f}), 1);
+  EXPECT_EQ(single_clip({0.5f, 0.5f}), -1);
+  EXPECT_EQ(single_clip({0.0f, 0.0f}), -1);
+}
+
+TEST(ViewerBlend, OneClipAtFullWeightIsThatClipAndZeroIsRest) {
+  Model model;
+  ASSERT_EQ(load_model_file(kTentacle, model), "");
+  ASSERT_GE(model.asset->animations.size(), 2u);
+  BlendMixer mixer;
+  mixer.reset(*model.asset);
+  anim::Evaluator reference(*model.asset);
+  for (float t : {0.0f, 0.7f, 1.9f}) {
+    const anim::Pose& expected = reference.evaluate(1, t);
+    const anim::Pose& blended = mixer.evaluate({0.0f, 1.0f}, t, *model.evaluator);
+    ASSERT_EQ(blended.palettes.size(), expected.palettes.size());
+    for (size_t s = 0; s < expected.palettes.size(); ++s)
+      EXPECT_EQ(blended.palettes[s], expected.palettes[s]);
+  }
+  const anim::Pose& rest = reference.evaluate(-1, 0.0f);
+  const anim::Pose& zero = mixer.evaluate({0.0f, 0.0f}, 0.7f, *model.evaluator);
+  for (size_t s = 0; s < rest.palettes.size(); ++s) EXPECT_EQ(zero.palettes[s], rest.palettes[s]);
 }
 
 }  // namespace

@@ -5,6 +5,8 @@
 # Usage: viewer_test.sh CASE GLSKIN OUT_DIR [ARGS...]
 #   match MODEL SIZE TIME [RENDER/VIEW ARGS...]  view --no-ui screenshot == render, same everything
 #   keys MODEL SIZE TIME KEYS RENDER_TIME [RENDER ARGS...]  view at TIME, keys pressed (--keys), == render
+#   scripted NAME MODEL SIZE TIME VIEW_ARGS -- RENDER_ARGS  view with VIEW_ARGS == render with RENDER_ARGS
+#                                                (blend weights vs render --blend, IK vs render --ik-*)
 #   wireframe MODEL SIZE TIME                     W changes the picture (and only the mesh's pixels)
 #   screenshot_key MODEL                          P writes glskin_view_0001.png, then _0002 (never overwrites)
 #   resize MODEL SIZE NEW_SIZE TIME               resized after the first frame: == render at NEW_SIZE
@@ -47,6 +49,19 @@ case "$case_name" in
     rm -f "$out/${name}_view.png"
     "$glskin" view "$model" --size "$size" --time "$time" --keys "$keys" --no-ui --exit-after-frames 3 \
       --screenshot "$out/${name}_view.png" --quiet || fail "view exited $?"
+    compare_pair "$out/${name}_render.png" "$out/${name}_view.png" "$out/${name}_diff.png"
+    ;;
+  scripted)
+    name="$1" model="$2" size="$3" time="$4"
+    shift 4
+    view_args=()
+    while [ $# -gt 0 ] && [ "$1" != "--" ]; do view_args+=("$1"); shift; done
+    [ $# -gt 0 ] && shift
+    "$glskin" render "$model" --size "$size" --time "$time" --output "$out/${name}_render.png" --overwrite --quiet "$@" ||
+      fail "render failed"
+    rm -f "$out/${name}_view.png"
+    "$glskin" view "$model" --size "$size" --time "$time" --no-ui --exit-after-frames 3 \
+      --screenshot "$out/${name}_view.png" --quiet "${view_args[@]}" || fail "view exited $?"
     compare_pair "$out/${name}_render.png" "$out/${name}_view.png" "$out/${name}_diff.png"
     ;;
   wireframe)
