@@ -65,4 +65,16 @@ void OrbitCamera::update_clip_planes() {
   camera_.z_near = std::max(to_centre - margin, camera_.z_far * 1e-4f);
 }
 
+glm::vec3 drag_in_view_plane(const gpu::Camera& camera, float aspect, const glm::vec2& ndc,
+                             const glm::vec3& point) {
+  const glm::mat4 inverse = glm::inverse(camera.projection(aspect) * camera.view());
+  const glm::vec4 a = inverse * glm::vec4(ndc, -1.0f, 1.0f), b = inverse * glm::vec4(ndc, 1.0f, 1.0f);
+  const glm::vec3 from = glm::vec3(a) / a.w, dir = glm::vec3(b) / b.w - from;
+  const glm::vec3 normal = glm::normalize(camera.target - camera.eye);
+  const float along = glm::dot(dir, normal);
+  if (!(std::fabs(along) > 1e-12f)) return point;
+  const float t = glm::dot(point - from, normal) / along;
+  return std::isfinite(t) ? from + t * dir : point;
+}
+
 }  // namespace glskin::viewer

@@ -37,4 +37,10 @@ class OrbitCamera {
   float radius_ = 1.0f;
 };
 
+// Where the ray through `ndc` (normalized device coordinates, x right, y up, in [-1, 1]) meets the
+// plane through `point` that faces the camera: a point dragged with the cursor keeps its depth. The
+// point itself when the ray runs along the plane.
+glm::vec3 drag_in_view_plane(const gpu::Camera& camera, float aspect, const glm::vec2& ndc,
+                             const glm::vec3& point);
+
 }  // namespace glskin::viewer

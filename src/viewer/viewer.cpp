@@ -304,22 +304,14 @@ void App::build_ik_chain() {
 }
 
 void App::drag_ik_target(double x, double y) {
-  // The cursor's ray meets the plane through the target that faces the camera.
+  // Cursor coordinates are in window units; the view is the framebuffer's left view_width_ pixels.
   int ww = 1, wh = 1;
   glfwGetWindowSize(window_->handle(), &ww, &wh);
   const float px = static_cast<float>(x) * width_ / std::max(ww, 1),
               py = static_cast<float>(y) * height_ / std::max(wh, 1);
-  const gpu::Camera& camera = camera_.camera();
-  const glm::mat4 inverse =
-      glm::inverse(camera.projection(static_cast<float>(view_width_) / std::max(height_, 1)) * camera.view());
-  const float nx = 2.0f * px / std::max(view_width_, 1) - 1.0f, ny = 1.0f - 2.0f * py / std::max(height_, 1);
-  const glm::vec4 a = inverse * glm::vec4(nx, ny, -1.0f, 1.0f), b = inverse * glm::vec4(nx, ny, 1.0f, 1.0f);
-  const glm::vec3 from = glm::vec3(a) / a.w, dir = glm::vec3(b) / b.w - from;
-  const glm::vec3 normal = glm::normalize(camera.target - camera.eye);
-  const float along = glm::dot(dir, normal);
-  if (std::fabs(along) < 1e-8f) return;
-  const float t = glm::dot(state_.ik.target - from, normal) / along;
-  if (std::isfinite(t)) state_.ik.target = from + t * dir;
+  const glm::vec2 ndc(2.0f * px / std::max(view_width_, 1) - 1.0f, 1.0f - 2.0f * py / std::max(height_, 1));
+  state_.ik.target = drag_in_view_plane(
+      camera_.camera(), static_cast<float>(view_width_) / std::max(height_, 1), ndc, state_.ik.target);
 }
 
 void App::frame_all() {

@@ -30,6 +30,27 @@ TEST(ViewerOrbitCamera, FrameIsExactlyFrameBounds) {
   EXPECT_EQ(c.camera().z_far, expected.z_far);
 }
 
+TEST(ViewerOrbitCamera, DragInViewPlaneFollowsTheCursorAtTheSameDepth) {
+  OrbitCamera c;
+  c.frame(glm::vec3(-1.0f), glm::vec3(1.0f), 1.5f);
+  c.orbit(0.6f, 0.3f);
+  const gpu::Camera& cam = c.camera();
+  const glm::mat4 vp = cam.projection(1.5f) * cam.view();
+  const glm::vec3 point(0.3f, -0.2f, 0.4f);
+  const glm::vec3 normal = glm::normalize(cam.target - cam.eye);
+  // The cursor on the point leaves it where it is.
+  const glm::vec4 clip = vp * glm::vec4(point, 1.0f);
+  const glm::vec3 same = drag_in_view_plane(cam, 1.5f, glm::vec2(clip) / clip.w, point);
+  EXPECT_NEAR(glm::length(same - point), 0.0f, 1e-4f);
+  // Elsewhere: the result projects to the cursor and stays in the plane facing the camera.
+  const glm::vec2 ndc(-0.4f, 0.25f);
+  const glm::vec3 moved = drag_in_view_plane(cam, 1.5f, ndc, point);
+  const glm::vec4 projected = vp * glm::vec4(moved, 1.0f);
+  EXPECT_NEAR(projected.x / projected.w, ndc.x, 1e-4f);
+  EXPECT_NEAR(projected.y / projected.w, ndc.y, 1e-4f);
+  EXPECT_NEAR(glm::dot(moved - point, normal), 0.0f, 1e-4f);
+}
+
 TEST(ViewerOrbitCamera, OrbitKeepsDistanceAndTarget) {
   OrbitCamera c;
   c.frame(glm::vec3(-1.0f), glm::vec3(1.0f), 1.0f);
