@@ -28,7 +28,8 @@ set(OUT ${CMAKE_CURRENT_BINARY_DIR}/out)
 file(MAKE_DIRECTORY ${OUT})
 add_test(NAME robustness_deep_chain_info COMMAND run_bounded 1500 0 "" ${GLSKIN_BIN} info ${DEEP} --nodes)
 add_test(NAME robustness_deep_chain_pose
-         COMMAND run_bounded 1500 0 "" ${GLSKIN_BIN} pose ${DEEP} --times 0,0.5,1 --output ${OUT}/deep_pose.json)
+         COMMAND run_bounded 1500 0 "" ${GLSKIN_BIN} pose ${DEEP} --times 0,0.5,1 --overwrite
+                 --output ${OUT}/deep_pose.json)
 add_test(NAME robustness_deep_chain_render
          COMMAND run_bounded 1500 0 "" ${GLSKIN_BIN} render ${DEEP} --frames 2 --size 64x64 --overwrite --quiet
                  --output ${OUT}/deep_%04d.png)
