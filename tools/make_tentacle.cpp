@@ -85,9 +85,13 @@ constexpr int kFloat = 5126, kUnsignedShort = 5123;
 constexpr int kArrayBuffer = 34962, kElementArrayBuffer = 34963;
 
 // Rounds to 6 significant digits so the JSON min/max equal the float data exactly as written.
-float tidy(float v) { return std::stof(std::to_string(v)); }
+float tidy(float v) {
+  return std::stof(std::to_string(v));
+}
 
-Json vec3_json(glm::vec3 v) { return Json::array({v.x, v.y, v.z}); }
+Json vec3_json(glm::vec3 v) {
+  return Json::array({v.x, v.y, v.z});
+}
 
 struct MeshData {
   std::vector<glm::vec3> positions, normals;
@@ -102,7 +106,9 @@ void bounds(const std::vector<glm::vec3>& p, glm::vec3& lo, glm::vec3& hi) {
   }
 }
 
-float radius_at(float y) { return kBaseRadius + (kTipRadius - kBaseRadius) * (y / kLength); }
+float radius_at(float y) {
+  return kBaseRadius + (kTipRadius - kBaseRadius) * (y / kLength);
+}
 
 // A tapered tube along +Y with a flat bottom and a rounded tip. Normals are exact for the cone side.
 MeshData make_tube(std::vector<glm::u16vec4>& joints, std::vector<glm::vec4>& weights) {
@@ -117,8 +123,8 @@ MeshData make_tube(std::vector<glm::u16vec4>& joints, std::vector<glm::vec4>& we
     for (int b = 0; b < kJoints && slot < 4; ++b) {
       const float centre = (b + 0.5f) * kBoneLength;
       float h = 1.0f - std::fabs(y - centre) / kBoneLength;
-      if (b == 0 && y < centre) h = 1.0f;                      // below the first bone's middle: all bone 0
-      if (b == kJoints - 1 && y > centre) h = 1.0f;            // above the last bone's middle: all bone 4
+      if (b == 0 && y < centre) h = 1.0f;            // below the first bone's middle: all bone 0
+      if (b == kJoints - 1 && y > centre) h = 1.0f;  // above the last bone's middle: all bone 4
       if (h <= 0.0f) continue;
       j[slot] = static_cast<uint16_t>(b);
       w[slot] = h;
@@ -149,9 +155,10 @@ MeshData make_tube(std::vector<glm::u16vec4>& joints, std::vector<glm::vec4>& we
     for (int s = 0; s < kRingSegments; ++s) {
       const int a = r * kRingSegments + s, b = r * kRingSegments + (s + 1) % kRingSegments;
       const int c = a + kRingSegments, d = b + kRingSegments;
-      // Counter-clockwise seen from outside: the ring runs clockwise seen from +Y (angle measured towards -Z).
-      m.indices.insert(m.indices.end(), {uint16_t(a), uint16_t(b), uint16_t(d), uint16_t(a), uint16_t(d),
-                                         uint16_t(c)});
+      // Counter-clockwise seen from outside: the ring runs clockwise seen from +Y (angle measured towards
+      // -Z).
+      m.indices.insert(m.indices.end(),
+                       {uint16_t(a), uint16_t(b), uint16_t(d), uint16_t(a), uint16_t(d), uint16_t(c)});
     }
 
   // Bottom disk, facing -Y.
@@ -160,8 +167,9 @@ MeshData make_tube(std::vector<glm::u16vec4>& joints, std::vector<glm::vec4>& we
   const int bottom_ring = static_cast<int>(m.positions.size());
   for (int s = 0; s < kRingSegments; ++s) add_vertex(m.positions[s], glm::vec3(0, -1, 0));
   for (int s = 0; s < kRingSegments; ++s)
-    m.indices.insert(m.indices.end(), {uint16_t(bottom_centre), uint16_t(bottom_ring + (s + 1) % kRingSegments),
-                                       uint16_t(bottom_ring + s)});
+    m.indices.insert(m.indices.end(),
+                     {uint16_t(bottom_centre), uint16_t(bottom_ring + (s + 1) % kRingSegments),
+                      uint16_t(bottom_ring + s)});
 
   // Rounded tip: a few shrinking rings on a quarter circle, then a pole.
   constexpr int kCapRings = 4;
@@ -242,7 +250,9 @@ glm::quat rotation_xyz(float x_radians, float z_radians) {
   return glm::angleAxis(z_radians, glm::vec3(0, 0, 1)) * glm::angleAxis(x_radians, glm::vec3(1, 0, 0));
 }
 
-void push_quat(std::vector<float>& out, glm::quat q) { out.insert(out.end(), {q.x, q.y, q.z, q.w}); }
+void push_quat(std::vector<float>& out, glm::quat q) {
+  out.insert(out.end(), {q.x, q.y, q.z, q.w});
+}
 
 }  // namespace
 
@@ -259,8 +269,8 @@ int main(int argc, char** argv) {
 
   glm::vec3 lo, hi;
   bounds(tube.positions, lo, hi);
-  const int tube_pos = buf.add_accessor(buf.add_view(tube.positions, kArrayBuffer), kFloat, tube.positions.size(),
-                                        "VEC3", vec3_json(lo), vec3_json(hi));
+  const int tube_pos = buf.add_accessor(buf.add_view(tube.positions, kArrayBuffer), kFloat,
+                                        tube.positions.size(), "VEC3", vec3_json(lo), vec3_json(hi));
   const int tube_nrm =
       buf.add_accessor(buf.add_view(tube.normals, kArrayBuffer), kFloat, tube.normals.size(), "VEC3");
   const int tube_jnt =
@@ -352,17 +362,26 @@ int main(int argc, char** argv) {
   doc["meshes"] = {
       {{"name", "Tentacle"},
        {"primitives",
-        {{{"attributes", {{"POSITION", tube_pos}, {"NORMAL", tube_nrm}, {"JOINTS_0", tube_jnt}, {"WEIGHTS_0", tube_wgt}}},
+        {{{"attributes",
+           {{"POSITION", tube_pos}, {"NORMAL", tube_nrm}, {"JOINTS_0", tube_jnt}, {"WEIGHTS_0", tube_wgt}}},
           {"indices", tube_idx},
           {"material", 0}}}}},
       {{"name", "Pedestal"},
-       {"primitives", {{{"attributes", {{"POSITION", ped_pos}, {"NORMAL", ped_nrm}}}, {"indices", ped_idx}, {"material", 1}}}}}};
+       {"primitives",
+        {{{"attributes", {{"POSITION", ped_pos}, {"NORMAL", ped_nrm}}},
+          {"indices", ped_idx},
+          {"material", 1}}}}}};
   doc["materials"] = {
       {{"name", "Coral"},
-       {"pbrMetallicRoughness", {{"baseColorFactor", {0.9, 0.28, 0.12, 1.0}}, {"metallicFactor", 0.0}, {"roughnessFactor", 0.6}}}},
+       {"pbrMetallicRoughness",
+        {{"baseColorFactor", {0.9, 0.28, 0.12, 1.0}}, {"metallicFactor", 0.0}, {"roughnessFactor", 0.6}}}},
       {{"name", "Stone"},
-       {"pbrMetallicRoughness", {{"baseColorFactor", {0.32, 0.34, 0.38, 1.0}}, {"metallicFactor", 0.0}, {"roughnessFactor", 0.9}}}}};
-  doc["skins"] = {{{"name", "TentacleRig"}, {"joints", skin_joints}, {"inverseBindMatrices", ibm_acc}, {"skeleton", kFirstJoint}}};
+       {"pbrMetallicRoughness",
+        {{"baseColorFactor", {0.32, 0.34, 0.38, 1.0}}, {"metallicFactor", 0.0}, {"roughnessFactor", 0.9}}}}};
+  doc["skins"] = {{{"name", "TentacleRig"},
+                   {"joints", skin_joints},
+                   {"inverseBindMatrices", ibm_acc},
+                   {"skeleton", kFirstJoint}}};
   doc["animations"] = {make_animation("wave", wave_in, wave_out, "LINEAR"),
                        make_animation("curl", curl_in, curl_out, "CUBICSPLINE")};
   doc["accessors"] = buf.accessors();
@@ -376,7 +395,7 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "glskin_make_tentacle: cannot write %s\n", argv[1]);
     return 2;
   }
-  std::printf("wrote %s (%zu vertices, %zu bytes of buffer)\n", argv[1], tube.positions.size() + pedestal.positions.size(),
-              buf.bytes().size());
+  std::printf("wrote %s (%zu vertices, %zu bytes of buffer)\n", argv[1],
+              tube.positions.size() + pedestal.positions.size(), buf.bytes().size());
   return 0;
 }

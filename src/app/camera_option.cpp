@@ -3,9 +3,9 @@
 #include "app/cli.hpp"
 #include "skin/bounds.hpp"
 
-#include <glm/glm.hpp>
 #include <algorithm>
 #include <cmath>
+#include <glm/glm.hpp>
 #include <limits>
 #include <vector>
 
@@ -21,7 +21,8 @@ bool bounds_of(const scene::Asset& asset, int scene, int animation, PoseSource& 
   bool any = false;
   constexpr size_t kSamples = 64;
   const size_t step = std::max<size_t>(1, times.size() / kSamples);
-  for (size_t i = 0; i < times.size(); i += step) any |= skin::extend_bounds(asset, scene, poses.evaluate(times[i]), lo, hi);
+  for (size_t i = 0; i < times.size(); i += step)
+    any |= skin::extend_bounds(asset, scene, poses.evaluate(times[i]), lo, hi);
   return any;
 }
 
@@ -42,7 +43,8 @@ std::string camera_from_option(const std::string& text, const scene::Asset& asse
   const glm::vec3 eye(v[0], v[1], v[2]), target(v[3], v[4], v[5]);
   const float distance = glm::length(target - eye);
   if (!(distance > 0.0f)) return "--camera " + text + ": the eye and the target are the same point";
-  if (!(v[6] > 0.0f && v[6] < 180.0f)) return "--camera " + text + ": the field of view must be in (0, 180) degrees";
+  if (!(v[6] > 0.0f && v[6] < 180.0f))
+    return "--camera " + text + ": the field of view must be in (0, 180) degrees";
   const glm::vec3 forward = (target - eye) / distance;
   if (std::fabs(forward.y) > 0.9999f) return "--camera " + text + ": looking straight up or down (+Y is up)";
   camera.eye = eye;

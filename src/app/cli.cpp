@@ -64,8 +64,10 @@ std::string parse_args(const CommandSpec& spec, const std::vector<std::string>& 
   }
   if (out.help_) return {};
   const int count = static_cast<int>(out.positional_.size());
-  if (count < spec.min_positional) return "missing argument (usage: glskin " + spec.name + " " + spec.usage + ")";
-  if (count > spec.max_positional) return "unexpected argument '" + out.positional_[spec.max_positional] + "'";
+  if (count < spec.min_positional)
+    return "missing argument (usage: glskin " + spec.name + " " + spec.usage + ")";
+  if (count > spec.max_positional)
+    return "unexpected argument '" + out.positional_[spec.max_positional] + "'";
   return {};
 }
 

@@ -17,9 +17,9 @@ struct OptionSpec {
 };
 
 struct CommandSpec {
-  std::string name;       // "render"
-  std::string usage;      // "MODEL [options]"
-  std::string summary;    // one line
+  std::string name;     // "render"
+  std::string usage;    // "MODEL [options]"
+  std::string summary;  // one line
   std::vector<OptionSpec> options;
   int min_positional = 0;
   int max_positional = 0;
@@ -50,7 +50,7 @@ std::string help_text(const CommandSpec& spec);
 
 // Value parsers: each returns false when `text` is not entirely a valid value.
 bool parse_int(const std::string& text, int& out);
-bool parse_float(const std::string& text, float& out);       // finite only
+bool parse_float(const std::string& text, float& out);                    // finite only
 bool parse_float_list(const std::string& text, std::vector<float>& out);  // "1,2.5,3"
 bool parse_size(const std::string& text, int& width, int& height);        // "640x480", each 1..16384
 bool parse_rgb_hex(const std::string& text, uint32_t& rgb);  // "RRGGBB" (optional '#') → 0xRRGGBB

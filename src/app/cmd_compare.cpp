@@ -44,7 +44,8 @@ int run_compare(const Args& args) {
     return fail_usage("compare", "--threshold " + *v + ": expected 0..255");
   if (auto v = opt.value("max-diff"); v && (!parse_int(*v, max_diff) || max_diff < 0 || max_diff > 255))
     return fail_usage("compare", "--max-diff " + *v + ": expected 0..255");
-  if (auto v = opt.value("max-fraction"); v && (!parse_float(*v, max_fraction) || max_fraction < 0 || max_fraction > 1))
+  if (auto v = opt.value("max-fraction");
+      v && (!parse_float(*v, max_fraction) || max_fraction < 0 || max_fraction > 1))
     return fail_usage("compare", "--max-fraction " + *v + ": expected 0..1");
   if (auto v = opt.value("min-psnr"); v && (!parse_float(*v, min_psnr) || min_psnr < 0))
     return fail_usage("compare", "--min-psnr " + *v + ": expected a non-negative number of dB");
@@ -67,10 +68,11 @@ int run_compare(const Args& args) {
 
   const bool over = m.max_channel_diff > max_diff || m.fraction_over_threshold > max_fraction ||
                     (min_psnr >= 0 && m.psnr_db < min_psnr);
-  std::printf("max channel diff %d, mean abs diff %.6f, PSNR %s dB, %.4f%% of pixels over %d (%ld of %d): %s\n",
-              m.max_channel_diff, m.mean_abs_diff,
-              std::isinf(m.psnr_db) ? "inf" : std::to_string(m.psnr_db).c_str(), 100.0 * m.fraction_over_threshold,
-              m.threshold, m.pixels_over, a.width * a.height, over ? "OVER tolerance" : "within tolerance");
+  std::printf(
+      "max channel diff %d, mean abs diff %.6f, PSNR %s dB, %.4f%% of pixels over %d (%ld of %d): %s\n",
+      m.max_channel_diff, m.mean_abs_diff, std::isinf(m.psnr_db) ? "inf" : std::to_string(m.psnr_db).c_str(),
+      100.0 * m.fraction_over_threshold, m.threshold, m.pixels_over, a.width * a.height,
+      over ? "OVER tolerance" : "within tolerance");
   return over ? 1 : 0;
 }
 

@@ -11,55 +11,75 @@
 namespace glskin::app {
 namespace {
 
-const CommandSpec kSpec = {"info",
-                           "MODEL",
-                           "Prints a glTF model's scenes, nodes, meshes and primitives (vertex counts, attributes),\n"
-                           "skins (joint counts) and animations (channels, interpolation modes, duration).",
-                           {{"nodes", "", "list every node with its parent, mesh and skin"}},
-                           1,
-                           1};
+const CommandSpec kSpec = {
+    "info",
+    "MODEL",
+    "Prints a glTF model's scenes, nodes, meshes and primitives (vertex counts, attributes),\n"
+    "skins (joint counts) and animations (channels, interpolation modes, duration).",
+    {{"nodes", "", "list every node with its parent, mesh and skin"}},
+    1,
+    1};
 
 const char* mode_name(scene::PrimitiveMode m) {
   switch (m) {
-    case scene::PrimitiveMode::Points: return "points";
-    case scene::PrimitiveMode::Lines: return "lines";
-    case scene::PrimitiveMode::LineLoop: return "line loop";
-    case scene::PrimitiveMode::LineStrip: return "line strip";
-    case scene::PrimitiveMode::Triangles: return "triangles";
-    case scene::PrimitiveMode::TriangleStrip: return "triangle strip";
-    case scene::PrimitiveMode::TriangleFan: return "triangle fan";
+    case scene::PrimitiveMode::Points:
+      return "points";
+    case scene::PrimitiveMode::Lines:
+      return "lines";
+    case scene::PrimitiveMode::LineLoop:
+      return "line loop";
+    case scene::PrimitiveMode::LineStrip:
+      return "line strip";
+    case scene::PrimitiveMode::Triangles:
+      return "triangles";
+    case scene::PrimitiveMode::TriangleStrip:
+      return "triangle strip";
+    case scene::PrimitiveMode::TriangleFan:
+      return "triangle fan";
   }
   return "?";
 }
 
 const char* interpolation_name(scene::Interpolation i) {
   switch (i) {
-    case scene::Interpolation::Step: return "STEP";
-    case scene::Interpolation::Linear: return "LINEAR";
-    case scene::Interpolation::CubicSpline: return "CUBICSPLINE";
+    case scene::Interpolation::Step:
+      return "STEP";
+    case scene::Interpolation::Linear:
+      return "LINEAR";
+    case scene::Interpolation::CubicSpline:
+      return "CUBICSPLINE";
   }
   return "?";
 }
 
 const char* path_name(scene::TargetPath p) {
   switch (p) {
-    case scene::TargetPath::Translation: return "translation";
-    case scene::TargetPath::Rotation: return "rotation";
-    case scene::TargetPath::Scale: return "scale";
-    case scene::TargetPath::Weights: return "weights";
+    case scene::TargetPath::Translation:
+      return "translation";
+    case scene::TargetPath::Rotation:
+      return "rotation";
+    case scene::TargetPath::Scale:
+      return "scale";
+    case scene::TargetPath::Weights:
+      return "weights";
   }
   return "?";
 }
 
-std::string quoted(const std::string& name) { return name.empty() ? "(unnamed)" : "'" + name + "'"; }
+std::string quoted(const std::string& name) {
+  return name.empty() ? "(unnamed)" : "'" + name + "'";
+}
 
 size_t triangle_count(const scene::Primitive& p) {
   const size_t n = p.indices.empty() ? p.positions.size() : p.indices.size();
   switch (p.mode) {
-    case scene::PrimitiveMode::Triangles: return n / 3;
+    case scene::PrimitiveMode::Triangles:
+      return n / 3;
     case scene::PrimitiveMode::TriangleStrip:
-    case scene::PrimitiveMode::TriangleFan: return n >= 3 ? n - 2 : 0;
-    default: return 0;
+    case scene::PrimitiveMode::TriangleFan:
+      return n >= 3 ? n - 2 : 0;
+    default:
+      return 0;
   }
 }
 
@@ -109,7 +129,9 @@ int run_info(const Args& args) {
   for (size_t m = 0; m < a.meshes.size(); ++m) {
     std::printf("  mesh %zu %s: %zu primitive%s%s\n", m, quoted(a.meshes[m].name).c_str(),
                 a.meshes[m].primitives.size(), a.meshes[m].primitives.size() == 1 ? "" : "s",
-                a.meshes[m].weights.empty() ? "" : (", " + std::to_string(a.meshes[m].weights.size()) + " morph weights").c_str());
+                a.meshes[m].weights.empty()
+                    ? ""
+                    : (", " + std::to_string(a.meshes[m].weights.size()) + " morph weights").c_str());
     for (size_t i = 0; i < a.meshes[m].primitives.size(); ++i) {
       const auto& p = a.meshes[m].primitives[i];
       std::string attributes = "POSITION";
@@ -117,11 +139,12 @@ int run_info(const Args& args) {
       if (!p.texcoords0.empty()) attributes += " TEXCOORD_0";
       if (!p.joints0.empty()) attributes += " JOINTS_0 WEIGHTS_0";
       if (!p.joints1.empty()) attributes += " JOINTS_1 WEIGHTS_1";
-      std::printf("    primitive %zu: %s, %zu vertices, %s, %s, material %d%s\n", i, mode_name(p.mode),
-                  p.positions.size(),
-                  p.indices.empty() ? "not indexed" : (std::to_string(p.indices.size()) + " indices").c_str(),
-                  attributes.c_str(), p.material,
-                  p.targets.empty() ? "" : (", " + std::to_string(p.targets.size()) + " morph targets").c_str());
+      std::printf(
+          "    primitive %zu: %s, %zu vertices, %s, %s, material %d%s\n", i, mode_name(p.mode),
+          p.positions.size(),
+          p.indices.empty() ? "not indexed" : (std::to_string(p.indices.size()) + " indices").c_str(),
+          attributes.c_str(), p.material,
+          p.targets.empty() ? "" : (", " + std::to_string(p.targets.size()) + " morph targets").c_str());
     }
   }
 
@@ -146,8 +169,8 @@ int run_info(const Args& args) {
     std::printf("  animation %zu %s: %zu channels (%s), %s, %.3f s to %.3f s\n", i, quoted(anim.name).c_str(),
                 anim.channels.size(), join(paths).c_str(), join(modes).c_str(), anim.start, anim.duration);
   }
-  std::printf("materials: %zu, textures: %zu, images: %zu, cameras: %zu\n", a.materials.size(), a.textures.size(),
-              a.images.size(), a.cameras.size());
+  std::printf("materials: %zu, textures: %zu, images: %zu, cameras: %zu\n", a.materials.size(),
+              a.textures.size(), a.images.size(), a.cameras.size());
   std::printf("warnings: %zu\n", a.warnings.size());
   for (const auto& w : a.warnings) std::printf("  %s\n", w.c_str());
   return 0;

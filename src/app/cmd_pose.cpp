@@ -5,8 +5,8 @@
 #include "app/json_writer.hpp"
 #include "app/model_options.hpp"
 #include "app/pose_source.hpp"
-#include "scene/hierarchy.hpp"
 #include "gpu/skinning.hpp"
+#include "scene/hierarchy.hpp"
 #include "skin/dqs.hpp"
 #include "skin/lbs.hpp"
 
@@ -21,25 +21,26 @@ namespace {
 
 CommandSpec make_spec() {
   CommandSpec spec = {
-    "pose",
-    "MODEL [options]",
-    "Evaluates a model's animation on the CPU at the given times and prints JSON:\n"
-    "  {\"animation\": {\"index\", \"name\", \"duration\"} | null,\n"
-    "   \"frames\": [{\"time\", \"nodes\": [16 numbers, column-major world matrix | null per node],\n"
-    "               \"meshes\": [{\"node\", \"mesh\", \"primitive\", \"skin\", \"positions\": [x0, y0, z0, ...]}]}]}\n"
-    "`positions` are the world-space skinned positions of each primitive of a skinned node (linear blend\n"
-    "skinning, morph targets first); nodes outside the scene are null.",
-    {
-        {"animation", "INDEX|NAME", "animation to evaluate, or 'none' for the rest pose (default 0)"},
-        {"times", "T0,T1,...", "times in seconds (default 0); clamped to the clip's keys"},
-        {"scene", "N", "scene (default: the file's default scene)"},
-        {"normals", "", "also write skinned world-space normals (\"normals\")"},
-        {"output", "FILE", "write the JSON to FILE instead of standard output"},
-        {"overwrite", "", "replace FILE when it exists"},
-        {"skinning", "lbs|dqs", "linear blend (default) or dual-quaternion skinning of the positions"},
-    },
-    1,
-    1};
+      "pose",
+      "MODEL [options]",
+      "Evaluates a model's animation on the CPU at the given times and prints JSON:\n"
+      "  {\"animation\": {\"index\", \"name\", \"duration\"} | null,\n"
+      "   \"frames\": [{\"time\", \"nodes\": [16 numbers, column-major world matrix | null per node],\n"
+      "               \"meshes\": [{\"node\", \"mesh\", \"primitive\", \"skin\", \"positions\": [x0, y0, z0, "
+      "...]}]}]}\n"
+      "`positions` are the world-space skinned positions of each primitive of a skinned node (linear blend\n"
+      "skinning, morph targets first); nodes outside the scene are null.",
+      {
+          {"animation", "INDEX|NAME", "animation to evaluate, or 'none' for the rest pose (default 0)"},
+          {"times", "T0,T1,...", "times in seconds (default 0); clamped to the clip's keys"},
+          {"scene", "N", "scene (default: the file's default scene)"},
+          {"normals", "", "also write skinned world-space normals (\"normals\")"},
+          {"output", "FILE", "write the JSON to FILE instead of standard output"},
+          {"overwrite", "", "replace FILE when it exists"},
+          {"skinning", "lbs|dqs", "linear blend (default) or dual-quaternion skinning of the positions"},
+      },
+      1,
+      1};
   for (OptionSpec& o : pose_source_options()) spec.options.push_back(o);
   return spec;
 }
@@ -174,7 +175,8 @@ int run_pose(const Args& args) {
   json.end_array();
   json.end_object();
   std::fputc('\n', out);
-  if (std::ferror(out)) return fail_usage("pose", "error writing " + (output.empty() ? "standard output" : output));
+  if (std::ferror(out))
+    return fail_usage("pose", "error writing " + (output.empty() ? "standard output" : output));
   return 0;
 }
 

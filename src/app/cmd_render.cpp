@@ -2,10 +2,10 @@
 #include "app/camera_option.hpp"
 #include "app/cli.hpp"
 #include "app/commands.hpp"
+#include "app/crowd.hpp"
 #include "app/headless.hpp"
 #include "app/model_options.hpp"
 #include "app/output_pattern.hpp"
-#include "app/crowd.hpp"
 #include "app/pose_source.hpp"
 #include "gpu/skinning.hpp"
 #include "image/layout.hpp"
@@ -26,35 +26,37 @@ namespace {
 
 CommandSpec make_spec() {
   CommandSpec spec = {
-    "render",
-    "MODEL [options]",
-    "Renders a glTF model's animation headless (EGL or OSMesa, no display needed) into PNG frames and a\n"
-    "contact sheet of them. Skinning runs in the vertex shader.",
-    {
-        {"animation", "INDEX|NAME", "animation to play (default 0; 'none' = rest pose)"},
-        {"scene", "N", "scene to show (default: the file's default scene)"},
-        {"time", "T", "render one frame at T seconds"},
-        {"frames", "N", "render N frames, 1/fps apart, looping the clip (default: one loop)"},
-        {"fps", "F", "frames per second of the clip's time (default 30)"},
-        {"size", "WxH", "image size in pixels (default 512x512)"},
-        {"backend", "B", "auto | egl | osmesa (default auto: EGL, else OSMesa)"},
-        {"camera", "C", "auto (frame the whole animation) or EX,EY,EZ,TX,TY,TZ,FOVY: eye, target, vertical "
-                        "field of view in degrees, +Y up"},
-        {"background", "RRGGBB", "background colour, sRGB hex (default 30343c)"},
-        {"output", "PATTERN", "output files with a frame number, e.g. out/walk_%04d.png (default "
-                              "<output-dir>/<model>_%04d.png)"},
-        {"output-dir", "DIR", "folder for the default output pattern (default out)"},
-        {"no-contact-sheet", "", "do not write the contact sheet (<pattern>_sheet.png)"},
-        {"overwrite", "", "replace output files that exist (default: refuse and exit 2)"},
-        {"quiet", "", "print nothing but errors"},
-        {"skinning", "lbs|dqs", "linear blend (default) or dual-quaternion skinning in the vertex shader"},
-        {"crowd", "N", "draw N instances on a grid, each at its own time offset (one palette buffer)"},
-        {"crowd-spacing", "S", "grid step of the crowd (default 1.5 x the model's width)"},
-        {"crowd-animations", "all|first", "crowd instances cycle through all animations (default: first)"},
-        {"threads", "N", "threads evaluating the crowd (default: all cores)"},
-    },
-    1,
-    1};
+      "render",
+      "MODEL [options]",
+      "Renders a glTF model's animation headless (EGL or OSMesa, no display needed) into PNG frames and a\n"
+      "contact sheet of them. Skinning runs in the vertex shader.",
+      {
+          {"animation", "INDEX|NAME", "animation to play (default 0; 'none' = rest pose)"},
+          {"scene", "N", "scene to show (default: the file's default scene)"},
+          {"time", "T", "render one frame at T seconds"},
+          {"frames", "N", "render N frames, 1/fps apart, looping the clip (default: one loop)"},
+          {"fps", "F", "frames per second of the clip's time (default 30)"},
+          {"size", "WxH", "image size in pixels (default 512x512)"},
+          {"backend", "B", "auto | egl | osmesa (default auto: EGL, else OSMesa)"},
+          {"camera", "C",
+           "auto (frame the whole animation) or EX,EY,EZ,TX,TY,TZ,FOVY: eye, target, vertical "
+           "field of view in degrees, +Y up"},
+          {"background", "RRGGBB", "background colour, sRGB hex (default 30343c)"},
+          {"output", "PATTERN",
+           "output files with a frame number, e.g. out/walk_%04d.png (default "
+           "<output-dir>/<model>_%04d.png)"},
+          {"output-dir", "DIR", "folder for the default output pattern (default out)"},
+          {"no-contact-sheet", "", "do not write the contact sheet (<pattern>_sheet.png)"},
+          {"overwrite", "", "replace output files that exist (default: refuse and exit 2)"},
+          {"quiet", "", "print nothing but errors"},
+          {"skinning", "lbs|dqs", "linear blend (default) or dual-quaternion skinning in the vertex shader"},
+          {"crowd", "N", "draw N instances on a grid, each at its own time offset (one palette buffer)"},
+          {"crowd-spacing", "S", "grid step of the crowd (default 1.5 x the model's width)"},
+          {"crowd-animations", "all|first", "crowd instances cycle through all animations (default: first)"},
+          {"threads", "N", "threads evaluating the crowd (default: all cores)"},
+      },
+      1,
+      1};
   for (OptionSpec& o : pose_source_options()) spec.options.push_back(o);
   return spec;
 }
@@ -108,11 +110,13 @@ int run_render(const Args& args) {
         return fail_usage("render", e);
     }
   if (crowd_mode && (blend_requested(opt) || opt.has("ik-chain")))
-    return fail_usage("render", "--crowd plays plain clips: it cannot be combined with blending or IK options");
+    return fail_usage("render",
+                      "--crowd plays plain clips: it cannot be combined with blending or IK options");
 
   OutputPattern pattern;
-  const std::string pattern_text =
-      opt.value_or("output", (std::filesystem::path(opt.value_or("output-dir", "out")) / (model_stem(model) + "_%04d.png")).string());
+  const std::string pattern_text = opt.value_or(
+      "output", (std::filesystem::path(opt.value_or("output-dir", "out")) / (model_stem(model) + "_%04d.png"))
+                    .string());
   if (std::string e = pattern.parse(pattern_text); !e.empty()) return fail_usage("render", e);
 
   scene::Asset asset;
@@ -162,7 +166,8 @@ int run_render(const Args& args) {
   if (std::string e = session.open(backend); !e.empty()) return fail_usage("render", e);
   if (!quiet)
     std::fprintf(stderr, "backend: %s (%s)\n", session.backend_name().c_str(), session.gl_renderer().c_str());
-  if (std::string e = session.renderer().upload(asset); !e.empty()) return fail_usage("render", model + ": " + e);
+  if (std::string e = session.renderer().upload(asset); !e.empty())
+    return fail_usage("render", model + ": " + e);
 
   const std::filesystem::path folder = std::filesystem::path(pattern.frame(0)).parent_path();
   std::error_code ec;
@@ -191,7 +196,8 @@ int run_render(const Args& args) {
     if (std::string e = image::write_png(pattern.frame(i), frame); !e.empty()) return fail_usage("render", e);
     if (write_sheet && i % sheet_step == 0) {
       const float scale = std::min(1.0f, std::min(float(kSheetCell) / width, float(kSheetCell) / height));
-      sheet_frames.push_back(image::resize_box(frame, std::max(1, int(width * scale)), std::max(1, int(height * scale))));
+      sheet_frames.push_back(
+          image::resize_box(frame, std::max(1, int(width * scale)), std::max(1, int(height * scale))));
     }
     render_time += t1 - t0;
     write_time += Clock::now() - t1;
@@ -208,9 +214,10 @@ int run_render(const Args& args) {
     std::printf("wrote %d frame%s: %s%s%s\n", frames, frames == 1 ? "" : "s", pattern.frame(0).c_str(),
                 frames > 1 ? " .. " : "", frames > 1 ? pattern.frame(frames - 1).c_str() : "");
     if (write_sheet) std::printf("contact sheet: %s\n", pattern.sheet().c_str());
-    std::printf("%dx%d on %s: %.1f frames/s rendering (evaluate, draw, read back), %.1f ms/frame writing PNG\n",
-                width, height, session.backend_name().c_str(), frames / std::max(render_s, 1e-9),
-                1000.0 * write_s / frames);
+    std::printf(
+        "%dx%d on %s: %.1f frames/s rendering (evaluate, draw, read back), %.1f ms/frame writing PNG\n",
+        width, height, session.backend_name().c_str(), frames / std::max(render_s, 1e-9),
+        1000.0 * write_s / frames);
   }
   return 0;
 }

@@ -27,8 +27,8 @@ class JsonWriter {
   void separate();
 
   std::FILE* out_;
-  bool first_ = true;      // no comma before the next item
-  bool after_key_ = false; // the next value follows a key
+  bool first_ = true;       // no comma before the next item
+  bool after_key_ = false;  // the next value follows a key
 };
 
 }  // namespace glskin::app

@@ -24,7 +24,8 @@ const Command kCommands[] = {
 };
 
 void print_usage(std::FILE* out) {
-  std::fprintf(out, "usage: glskin COMMAND [options]   (glskin COMMAND --help for its options)\n\ncommands:\n");
+  std::fprintf(out,
+               "usage: glskin COMMAND [options]   (glskin COMMAND --help for its options)\n\ncommands:\n");
   for (const Command& c : kCommands) std::fprintf(out, "  %-9s %s\n", c.name, c.summary);
 }
 

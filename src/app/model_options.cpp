@@ -42,7 +42,8 @@ std::string select_animation(const scene::Asset& asset, const std::string& text,
     }
   std::string names;
   for (const auto& a : asset.animations) names += (names.empty() ? "" : ", ") + ("'" + a.name + "'");
-  return "--animation '" + text + "': no animation of that name" + (names.empty() ? "" : " (have " + names + ")");
+  return "--animation '" + text + "': no animation of that name" +
+         (names.empty() ? "" : " (have " + names + ")");
 }
 
 std::string select_scene(const scene::Asset& asset, const std::string& text, int& index) {
@@ -91,6 +92,8 @@ std::string frame_times(const scene::Asset& asset, int animation, const std::str
   return {};
 }
 
-std::string model_stem(const std::string& path) { return std::filesystem::path(path).stem().string(); }
+std::string model_stem(const std::string& path) {
+  return std::filesystem::path(path).stem().string();
+}
 
 }  // namespace glskin::app

@@ -9,14 +9,17 @@ namespace glskin::app {
 std::vector<OptionSpec> pose_source_options() {
   return {
       {"blend", "CLIP:W,CLIP:W", "N-way blend of clips (weights normalized; add ',sync' to match phases)"},
-      {"crossfade", "A,B,START,DURATION", "fade from clip A to clip B over [START, START+DURATION] s (',sync')"},
-      {"additive", "CLIP:W", "add CLIP's difference to its first frame with weight W (':rest' = to the rest pose)"},
+      {"crossfade", "A,B,START,DURATION",
+       "fade from clip A to clip B over [START, START+DURATION] s (',sync')"},
+      {"additive", "CLIP:W",
+       "add CLIP's difference to its first frame with weight W (':rest' = to the rest pose)"},
       {"mask", "ROOT_JOINT", "restrict the additive (or the last --blend) layer to ROOT_JOINT's subtree"},
       {"root-motion", "", "move the character by its root's ground-plane travel and yaw, across loops"},
       {"ik-chain", "ROOT,TIP", "solve the joint chain ROOT..TIP (joint names) for --ik-target"},
       {"ik-target", "X,Y,Z", "world-space target for the chain's tip joint"},
-      {"ik-solver", "S", "two-bone | ccd | fabrik | jacobian-transpose | jacobian-pinv | jacobian-dls "
-                         "(default: two-bone for 3 joints, else jacobian-dls)"},
+      {"ik-solver", "S",
+       "two-bone | ccd | fabrik | jacobian-transpose | jacobian-pinv | jacobian-dls "
+       "(default: two-bone for 3 joints, else jacobian-dls)"},
       {"ik-weight", "W", "blend of the solved chain over the animation, 0..1 (default 1)"},
       {"ik-pole", "X,Y,Z", "world-space point the chain bends toward (knee or elbow direction)"},
       {"ik-iterations", "N", "iteration limit of the iterative solvers (default 100)"},
@@ -24,7 +27,8 @@ std::vector<OptionSpec> pose_source_options() {
 }
 
 bool blend_requested(const ParsedArgs& opt) {
-  return opt.has("blend") || opt.has("crossfade") || opt.has("additive") || opt.has("mask") || opt.has("root-motion");
+  return opt.has("blend") || opt.has("crossfade") || opt.has("additive") || opt.has("mask") ||
+         opt.has("root-motion");
 }
 
 namespace {
@@ -52,7 +56,8 @@ std::string PoseSource::init(const scene::Asset& asset, int animation, const Par
   asset_ = &asset;
   animation_ = animation;
   const anim::BlendTexts texts{opt.value_or("blend", ""), opt.value_or("crossfade", ""),
-                               opt.value_or("additive", ""), opt.value_or("mask", ""), opt.has("root-motion")};
+                               opt.value_or("additive", ""), opt.value_or("mask", ""),
+                               opt.has("root-motion")};
   if (texts.any()) {
     anim::BlendOptions options;
     if (std::string e = anim::parse_blend_options(asset, texts, animation, options); !e.empty()) return e;
@@ -65,7 +70,8 @@ std::string PoseSource::init(const scene::Asset& asset, int animation, const Par
   const bool any_ik = opt.has("ik-chain") || opt.has("ik-target") || opt.has("ik-solver") ||
                       opt.has("ik-weight") || opt.has("ik-pole") || opt.has("ik-iterations");
   if (!any_ik) return {};
-  if (!opt.has("ik-chain") || !opt.has("ik-target")) return "inverse kinematics needs both --ik-chain and --ik-target";
+  if (!opt.has("ik-chain") || !opt.has("ik-target"))
+    return "inverse kinematics needs both --ik-chain and --ik-target";
   std::string root, tip;
   if (std::string e = split_pair(*opt.value("ik-chain"), root, tip); !e.empty()) return e;
   if (std::string e = anim::ik::find_chain(asset, root, tip, chain_); !e.empty()) return "--ik-chain: " + e;
@@ -101,7 +107,8 @@ const anim::Pose& PoseSource::evaluate(float time) {
     // IK needs the sampled world matrices above the chain, then works on the local TRS.
     evaluator_->sample_local(animation_, time);
     evaluator_->update_world();
-    ik_result_ = anim::ik::solve_pose(chain_, evaluator_->mutable_pose(), target_, solver_, ik_options_, workspace_);
+    ik_result_ =
+        anim::ik::solve_pose(chain_, evaluator_->mutable_pose(), target_, solver_, ik_options_, workspace_);
     return evaluator_->finish();
   }
   const anim::Pose& blended = blender_->evaluate(time);

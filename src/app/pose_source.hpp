@@ -47,8 +47,8 @@ class PoseSource {
   anim::ik::Options ik_options_;
   anim::ik::Workspace workspace_;
   anim::ik::Result ik_result_;
-  anim::Pose blended_;                     // a copy of the blend's pose that IK may change
-  std::vector<scene::Transform> solved_;   // its local TRS after IK, for finish_pose
+  anim::Pose blended_;                    // a copy of the blend's pose that IK may change
+  std::vector<scene::Transform> solved_;  // its local TRS after IK, for finish_pose
 };
 
 }  // namespace glskin::app

@@ -228,13 +228,13 @@ void Renderer::draw_node(const scene::Asset& asset, int node_index, const anim::
     if (in_crowd) {
       // One instanced draw per primitive: instance i reads its palette at
       // skin_begin[skin] + i * joints_per_instance (skin.vert, gl_InstanceID * u_instance_stride).
-      const int skin_offset = static_cast<size_t>(node.skin) < crowd->skin_begin->size()
-                                  ? (*crowd->skin_begin)[node.skin]
-                                  : 0;
+      const int skin_offset =
+          static_cast<size_t>(node.skin) < crowd->skin_begin->size() ? (*crowd->skin_begin)[node.skin] : 0;
       gl_.Uniform1i(loc_.palette_base, skin_offset);
       gl_.Uniform1i(loc_.instance_stride, crowd->joints_per_instance);
       if (primitive.indexed)
-        gl_.DrawElementsInstanced(primitive.mode, primitive.count, GL_UNSIGNED_INT, nullptr, crowd->instances);
+        gl_.DrawElementsInstanced(primitive.mode, primitive.count, GL_UNSIGNED_INT, nullptr,
+                                  crowd->instances);
       else
         gl_.DrawArraysInstanced(primitive.mode, 0, primitive.count, crowd->instances);
       gl_.Uniform1i(loc_.palette_base, 0);

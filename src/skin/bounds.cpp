@@ -32,7 +32,8 @@ bool extend(const scene::Asset& asset, const std::vector<int>& mesh_nodes, const
     for (const scene::Primitive& prim : asset.meshes[node.mesh].primitives) {
       // The spec ignores a skinned mesh node's own transform: joints alone place its vertices.
       const bool skinned = has_skin && !prim.joints0.empty() && prim.joints0.size() == prim.positions.size();
-      skin_primitive(prim, skinned ? pose.palettes[skin] : kNoPalette, pose.morph_weights[n], positions, nullptr);
+      skin_primitive(prim, skinned ? pose.palettes[skin] : kNoPalette, pose.morph_weights[n], positions,
+                     nullptr);
       const glm::mat4& world = pose.world[n];
       for (glm::vec3 p : positions) {
         if (!skinned) p = glm::vec3(world * glm::vec4(p, 1.0f));
@@ -74,7 +75,8 @@ bool animated_bounds(const scene::Asset& asset, int scene, int animation, int sa
   return true;
 }
 
-bool extend_bounds(const scene::Asset& asset, int scene, const anim::Pose& pose, glm::vec3& lo, glm::vec3& hi) {
+bool extend_bounds(const scene::Asset& asset, int scene, const anim::Pose& pose, glm::vec3& lo,
+                   glm::vec3& hi) {
   std::vector<glm::vec3> positions;
   return extend(asset, mesh_nodes_of(asset, scene), pose, positions, lo, hi);
 }

@@ -18,6 +18,7 @@ bool animated_bounds(const scene::Asset& asset, int scene, int animation, int sa
 
 // Grows [lo, hi] by every finite mesh vertex of scene `scene` in one evaluated `pose` (skinned as
 // above). Returns true when it added any vertex. For poses that no single clip gives (blends, IK).
-bool extend_bounds(const scene::Asset& asset, int scene, const anim::Pose& pose, glm::vec3& lo, glm::vec3& hi);
+bool extend_bounds(const scene::Asset& asset, int scene, const anim::Pose& pose, glm::vec3& lo,
+                   glm::vec3& hi);
 
 }  // namespace glskin::skin

@@ -57,7 +57,11 @@ void check_backend(context::Backend backend) {
               prim.positions.size());
 }
 
-TEST(CpuGpuSkinning, TentacleOnEgl) { check_backend(context::Backend::Egl); }
-TEST(CpuGpuSkinning, TentacleOnOsMesa) { check_backend(context::Backend::OsMesa); }
+TEST(CpuGpuSkinning, TentacleOnEgl) {
+  check_backend(context::Backend::Egl);
+}
+TEST(CpuGpuSkinning, TentacleOnOsMesa) {
+  check_backend(context::Backend::OsMesa);
+}
 
 }  // namespace
