@@ -3,6 +3,18 @@ set(GLSKIN_BIN $<TARGET_FILE:glskin>)
 set(EXPECT_FAILURE ${CMAKE_CURRENT_SOURCE_DIR}/expect_failure.sh)
 set(BAD_DIR ${CMAKE_CURRENT_BINARY_DIR}/bad_inputs)
 
+# Each case: NAME|TEXT STDERR MUST CONTAIN|ARGUMENTS separated by ^ → test app_rejects_NAME (exit 2, one line).
+function(add_failure_cases)
+  foreach(case IN LISTS ARGN)
+    string(REPLACE "|" ";" parts "${case}")
+    list(GET parts 0 name)
+    list(GET parts 1 expected)
+    list(GET parts 2 joined_args)
+    string(REPLACE "^" ";" command_args "${joined_args}")
+    add_test(NAME app_rejects_${name} COMMAND ${EXPECT_FAILURE} 2 "${expected}" ${GLSKIN_BIN} ${command_args})
+  endforeach()
+endfunction()
+
 # The committed default asset is exactly what its generator makes.
 add_test(NAME app_asset_is_generated
   COMMAND ${CMAKE_COMMAND} -DGENERATOR=$<TARGET_FILE:glskin_make_tentacle>
@@ -48,14 +60,7 @@ set(failure_cases
   "bad_times|--times 0,,1|pose^${TENTACLE}^--times^0,,1"
   "compare_missing_image|no_such.png|compare^${BAD_DIR}/no_such.png^${BAD_DIR}/no_such.png"
 )
-foreach(case IN LISTS failure_cases)
-  string(REPLACE "|" ";" parts "${case}")
-  list(GET parts 0 name)
-  list(GET parts 1 expected)
-  list(GET parts 2 joined_args)
-  string(REPLACE "^" ";" command_args "${joined_args}")
-  add_test(NAME app_rejects_${name} COMMAND ${EXPECT_FAILURE} 2 "${expected}" ${GLSKIN_BIN} ${command_args})
-endforeach()
+add_failure_cases(${failure_cases})
 
 # Golden images: every case with EGL and with OSMesa against the same PNG (byte-identical on llvmpipe).
 set(GLSKIN_GOLDEN_COMPARE "--max-diff;0" CACHE STRING
@@ -147,14 +152,7 @@ set(more_failure_cases
   "blend_unknown_clip|walk|pose^${TENTACLE}^--blend^wave:1,walk:1"
   "blend_and_crossfade|--crossfade|pose^${TENTACLE}^--blend^wave:1,curl:1^--crossfade^wave,curl,0,1"
 )
-foreach(case IN LISTS more_failure_cases)
-  string(REPLACE "|" ";" parts "${case}")
-  list(GET parts 0 name)
-  list(GET parts 1 expected)
-  list(GET parts 2 joined_args)
-  string(REPLACE "^" ";" command_args "${joined_args}")
-  add_test(NAME app_rejects_${name} COMMAND ${EXPECT_FAILURE} 2 "${expected}" ${GLSKIN_BIN} ${command_args})
-endforeach()
+add_failure_cases(${more_failure_cases})
 
 # A crowd of one (instanced, palettes in the crowd buffer) draws exactly the plain model; DQS of the rest pose
 # (identity palettes) is LBS of it.
@@ -173,11 +171,4 @@ endif()
 list(APPEND more_bad "skinning_unknown|--skinning cpu|render^${TENTACLE}^--skinning^cpu"
                      "crowd_option_without_crowd|needs --crowd|render^${TENTACLE}^--crowd-spacing^2"
                      "crowd_bad_count|--crowd|render^${TENTACLE}^--crowd^many")
-foreach(case IN LISTS more_bad)
-  string(REPLACE "|" ";" parts "${case}")
-  list(GET parts 0 name)
-  list(GET parts 1 expected)
-  list(GET parts 2 joined_args)
-  string(REPLACE "^" ";" command_args "${joined_args}")
-  add_test(NAME app_rejects_${name} COMMAND ${EXPECT_FAILURE} 2 "${expected}" ${GLSKIN_BIN} ${command_args})
-endforeach()
+add_failure_cases(${more_bad})
