@@ -3,9 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#if defined(__SSE2__)
-#include <emmintrin.h>
-#endif
+#include "skin/simd.hpp"
 
 namespace glskin::skin {
 
@@ -15,15 +13,7 @@ inline glm::vec4 as_vec4(const glm::quat& q) {
   return glm::vec4(q.x, q.y, q.z, q.w);
 }
 
-// The cofactor normal transform of lbs.cpp: det · M⁻ᵀ n, sign-corrected, normalized.
-inline glm::vec3 transform_normal(const glm::mat4& m, const glm::vec3& n) {
-  const glm::vec3 c0(m[0]), c1(m[1]), c2(m[2]);
-  const glm::vec3 x = glm::cross(c1, c2), y = glm::cross(c2, c0), z = glm::cross(c0, c1);
-  glm::vec3 r = x * n.x + y * n.y + z * n.z;
-  if (glm::dot(c0, x) < 0.0f) r = -r;
-  const float len = glm::length(r);
-  return len > 0.0f ? r / len : r;
-}
+using detail::transform_normal;
 
 struct Influences {
   const glm::u16vec4* joints[2];
@@ -39,27 +29,11 @@ struct Scratch {
 };
 
 #if defined(__SSE2__)
-inline __m128 cross3(__m128 a,
-                     __m128 b) {  // (a.y b.z − b.y a.z, a.z b.x − b.z a.x, a.x b.y − b.x a.y), lane 3 0
-  const __m128 a_yzx = _mm_shuffle_ps(a, a, _MM_SHUFFLE(3, 0, 2, 1));
-  const __m128 b_zxy = _mm_shuffle_ps(b, b, _MM_SHUFFLE(3, 1, 0, 2));
-  const __m128 b_yzx = _mm_shuffle_ps(b, b, _MM_SHUFFLE(3, 0, 2, 1));
-  const __m128 a_zxy = _mm_shuffle_ps(a, a, _MM_SHUFFLE(3, 1, 0, 2));
-  return _mm_sub_ps(_mm_mul_ps(a_yzx, b_zxy), _mm_mul_ps(b_yzx, a_zxy));
-}
-inline float dot3(__m128 a, __m128 b) {
-  const __m128 m = _mm_mul_ps(a, b);
-  return _mm_cvtss_f32(_mm_add_ss(_mm_add_ss(m, _mm_shuffle_ps(m, m, _MM_SHUFFLE(1, 1, 1, 1))),
-                                  _mm_shuffle_ps(m, m, _MM_SHUFFLE(2, 2, 2, 2))));
-}
-inline float dot4(__m128 a, __m128 b) {
-  const __m128 m = _mm_mul_ps(a, b);
-  return dot3(a, b) + _mm_cvtss_f32(_mm_shuffle_ps(m, m, _MM_SHUFFLE(3, 3, 3, 3)));
-}
-inline void store3(float* out, __m128 v) {
-  _mm_storel_pi(reinterpret_cast<__m64*>(out), v);
-  _mm_store_ss(out + 2, _mm_shuffle_ps(v, v, _MM_SHUFFLE(2, 2, 2, 2)));
-}
+using detail::cross3;
+using detail::dot3;
+using detail::dot4;
+using detail::store3;
+
 // Normalizes the blended dual quaternion and moves p (and n) by it: the end of the DQS vertex step.
 inline void finish_dqs(__m128 real, __m128 dual, const glm::vec3& p, const glm::vec3& n, float* out_p,
                        float* out_n) {

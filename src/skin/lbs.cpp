@@ -3,13 +3,13 @@
 #include <algorithm>
 #include <cmath>
 
-#if defined(__SSE2__)
-#include <emmintrin.h>
-#endif
+#include "skin/simd.hpp"
 
 namespace glskin::skin {
 
 namespace {
+
+using detail::transform_normal;
 
 // Adds w · m to the blended matrix's top three rows (palettes are affine, the bottom row stays 0 0 0 w).
 inline void accumulate(glm::mat4& sum, const glm::mat4& m, float w) {
@@ -22,41 +22,90 @@ void add_influences(glm::mat4& sum, const glm::u16vec4& joints, const glm::vec4&
     if (weights[i] != 0.0f && joints[i] < palette.size()) accumulate(sum, palette[joints[i]], weights[i]);
 }
 
-// The inverse-transpose of m's upper 3×3 up to a positive factor: the cofactor matrix (columns
-// c1×c2, c2×c0, c0×c1 equal det · M⁻ᵀ), sign-corrected by det so mirrored joints keep normals outward.
-inline glm::vec3 transform_normal(const glm::mat4& m, const glm::vec3& n) {
-  const glm::vec3 c0(m[0]), c1(m[1]), c2(m[2]);
-  const glm::vec3 x = glm::cross(c1, c2), y = glm::cross(c2, c0), z = glm::cross(c0, c1);
-  const float det = glm::dot(c0, x);
-  glm::vec3 r = x * n.x + y * n.y + z * n.z;
-  if (det < 0.0f) r = -r;
-  const float len = glm::length(r);
-  return len > 0.0f ? r / len : r;
-}
-
 #if defined(__SSE2__)
-// The scalar blend, position and normal steps with one register per matrix column: the same
-// operations in the same order (no FMA), so the same results as the scalar code below it (which
-// non-SSE targets build), at a fraction of the instructions.
-inline __m128 cross3(__m128 a,
-                     __m128 b) {  // glm::cross: (a.y b.z − b.y a.z, a.z b.x − b.z a.x, a.x b.y − b.x a.y)
-  const __m128 a_yzx = _mm_shuffle_ps(a, a, _MM_SHUFFLE(3, 0, 2, 1));
-  const __m128 b_zxy = _mm_shuffle_ps(b, b, _MM_SHUFFLE(3, 1, 0, 2));
-  const __m128 b_yzx = _mm_shuffle_ps(b, b, _MM_SHUFFLE(3, 0, 2, 1));
-  const __m128 a_zxy = _mm_shuffle_ps(a, a, _MM_SHUFFLE(3, 1, 0, 2));
-  return _mm_sub_ps(_mm_mul_ps(a_yzx, b_zxy), _mm_mul_ps(b_yzx, a_zxy));
+using detail::combine;
+using detail::store3;
+
+// True when every joint index is below `size`, so the fast kernel needs no check per influence.
+// The saturating difference index − (size − 1) is nonzero exactly for an index ≥ size; eight
+// indices (two vertices) per step, about one instruction per vertex.
+inline bool joints_below(const std::vector<glm::u16vec4>& joints, size_t size) {
+  if (size == 0) return joints.empty();
+  if (size > 0xFFFF) return true;
+  const __m128i limit = _mm_set1_epi16(static_cast<short>(size - 1));
+  const glm::u16vec4* j = joints.data();
+  const size_t n = joints.size();
+  __m128i over = _mm_setzero_si128();
+  size_t v = 0;
+  for (; v + 2 <= n; v += 2)
+    over =
+        _mm_or_si128(over, _mm_subs_epu16(_mm_loadu_si128(reinterpret_cast<const __m128i*>(j + v)), limit));
+  if (v < n)
+    over =
+        _mm_or_si128(over, _mm_subs_epu16(_mm_loadl_epi64(reinterpret_cast<const __m128i*>(j + v)), limit));
+  return _mm_movemask_epi8(_mm_cmpeq_epi8(over, _mm_setzero_si128())) == 0xFFFF;
 }
 
-inline float dot3(__m128 a, __m128 b) {  // (x x' + y y') + z z', as glm::dot
-  const __m128 m = _mm_mul_ps(a, b);
-  const __m128 y = _mm_shuffle_ps(m, m, _MM_SHUFFLE(1, 1, 1, 1));
-  const __m128 z = _mm_shuffle_ps(m, m, _MM_SHUFFLE(2, 2, 2, 2));
-  return _mm_cvtss_f32(_mm_add_ss(_mm_add_ss(m, y), z));
+// m (+)= Σ w_i · palette[j_i], one register per matrix column; the joints are known to be in range.
+// A zero weight is multiplied in rather than skipped: 0 · m adds nothing to a finite palette, and
+// no branch is cheaper than a mispredicted one.
+template <bool kFirst>
+inline void add_influences_unchecked(__m128 m[4], const glm::u16vec4& joints, const glm::vec4& weights,
+                                     const glm::mat4* palette) {
+  for (int i = 0; i < 4; ++i) {
+    const float* c = &palette[joints[i]][0][0];
+    const __m128 w = _mm_set1_ps(weights[i]);
+    for (int k = 0; k < 4; ++k) {
+      const __m128 term = _mm_mul_ps(w, _mm_loadu_ps(c + 4 * k));
+      m[k] = (kFirst && i == 0) ? term : _mm_add_ps(m[k], term);
+    }
+  }
 }
 
-inline void store3(float* out, __m128 v) {
-  _mm_storel_pi(reinterpret_cast<__m64*>(out), v);
-  _mm_store_ss(out + 2, _mm_shuffle_ps(v, v, _MM_SHUFFLE(2, 2, 2, 2)));
+template <bool kLast>
+inline void store_vec3(glm::vec3* out, __m128 v) {
+  if constexpr (kLast)
+    store3(&out->x, v);
+  else
+    _mm_storeu_ps(&out->x, v);
+}
+
+template <bool kNormals, bool kEight, bool kLast>
+[[gnu::always_inline]] inline void skin_vertex(size_t v, const glm::mat4* palette, const glm::vec3* positions,
+                                               const glm::vec3* normals, const glm::u16vec4* joints0,
+                                               const glm::vec4* weights0, const glm::u16vec4* joints1,
+                                               const glm::vec4* weights1, glm::vec3* out_positions,
+                                               glm::vec3* out_normals) {
+  __m128 m[4];
+  add_influences_unchecked<true>(m, joints0[v], weights0[v], palette);
+  if constexpr (kEight) add_influences_unchecked<false>(m, joints1[v], weights1[v], palette);
+  const glm::vec3& p = positions[v];
+  store_vec3<kLast>(out_positions + v, combine(m, p.x, p.y, p.z));
+  if constexpr (kNormals) {
+    const glm::vec3& n = normals[v];
+    store_vec3<kLast>(out_normals + v, detail::transform_normal(m, n.x, n.y, n.z));
+  }
+}
+
+// The common case, with nothing to decide per vertex: skinned, unmorphed, every joint in range.
+template <bool kNormals, bool kEight>
+[[gnu::always_inline]] inline void skin_unchecked(const scene::Primitive& prim, const glm::mat4* palette,
+                                                  glm::vec3* out_positions, glm::vec3* out_normals) {
+  const size_t count = prim.positions.size();
+  const glm::vec3* positions = prim.positions.data();
+  const glm::vec3* normals = prim.normals.data();
+  const glm::u16vec4* joints0 = prim.joints0.data();
+  const glm::vec4* weights0 = prim.weights0.data();
+  const glm::u16vec4* joints1 = prim.joints1.data();
+  const glm::vec4* weights1 = prim.weights1.data();
+  // A vec3 is 12 bytes: every vertex but the last is stored with one 16-byte write whose fourth
+  // lane lands on the next vertex's x, which that vertex's own write then replaces.
+  if (count == 0) return;
+  for (size_t v = 0; v + 1 < count; ++v)
+    skin_vertex<kNormals, kEight, false>(v, palette, positions, normals, joints0, weights0, joints1, weights1,
+                                         out_positions, out_normals);
+  skin_vertex<kNormals, kEight, true>(count - 1, palette, positions, normals, joints0, weights0, joints1,
+                                      weights1, out_positions, out_normals);
 }
 
 // Accumulates the influences, as add_influences: a joint outside the palette enters as joint 0 with
@@ -90,6 +139,18 @@ void skin_primitive(const scene::Primitive& prim, const std::vector<glm::mat4>& 
   const bool eight = skinned && prim.joints1.size() == count && prim.weights1.size() == count;
   const size_t morphs = std::min(prim.targets.size(), morph_weights.size());
 
+#if defined(__SSE2__)
+  if (skinned && morphs == 0 && joints_below(prim.joints0, palette.size()) &&
+      (!eight || joints_below(prim.joints1, palette.size()))) {
+    glm::vec3* out_n = with_normals ? normals->data() : nullptr;
+    if (with_normals && eight) skin_unchecked<true, true>(prim, palette.data(), positions.data(), out_n);
+    if (with_normals && !eight) skin_unchecked<true, false>(prim, palette.data(), positions.data(), out_n);
+    if (!with_normals && eight) skin_unchecked<false, true>(prim, palette.data(), positions.data(), out_n);
+    if (!with_normals && !eight) skin_unchecked<false, false>(prim, palette.data(), positions.data(), out_n);
+    return;
+  }
+#endif
+
   for (size_t v = 0; v < count; ++v) {
     glm::vec3 p = prim.positions[v];
     glm::vec3 n = with_normals ? prim.normals[v] : glm::vec3(0.0f);
@@ -115,20 +176,8 @@ void skin_primitive(const scene::Primitive& prim, const std::vector<glm::mat4>& 
       __m128 m[4] = {_mm_setzero_ps(), _mm_setzero_ps(), _mm_setzero_ps(), _mm_setzero_ps()};
       add_influences_simd(m, prim.joints0[v], prim.weights0[v], palette.data(), palette.size());
       if (eight) add_influences_simd(m, prim.joints1[v], prim.weights1[v], palette.data(), palette.size());
-      const __m128 pos = _mm_add_ps(
-          _mm_add_ps(_mm_add_ps(_mm_mul_ps(m[0], _mm_set1_ps(p.x)), _mm_mul_ps(m[1], _mm_set1_ps(p.y))),
-                     _mm_mul_ps(m[2], _mm_set1_ps(p.z))),
-          m[3]);
-      store3(&positions[v].x, pos);
-      if (with_normals) {
-        const __m128 x = cross3(m[1], m[2]), y = cross3(m[2], m[0]), z = cross3(m[0], m[1]);
-        __m128 r = _mm_add_ps(_mm_add_ps(_mm_mul_ps(x, _mm_set1_ps(n.x)), _mm_mul_ps(y, _mm_set1_ps(n.y))),
-                              _mm_mul_ps(z, _mm_set1_ps(n.z)));
-        if (dot3(m[0], x) < 0.0f) r = _mm_xor_ps(r, _mm_set1_ps(-0.0f));
-        const float len = std::sqrt(dot3(r, r));
-        if (len > 0.0f) r = _mm_div_ps(r, _mm_set1_ps(len));
-        store3(&(*normals)[v].x, r);
-      }
+      store3(&positions[v].x, combine(m, p.x, p.y, p.z));
+      if (with_normals) store3(&(*normals)[v].x, detail::transform_normal(m, n.x, n.y, n.z));
       continue;
     }
 #endif

@@ -129,4 +129,103 @@ TEST(Lbs, ReusesCapacity) {
   EXPECT_EQ(normals.data(), n);
 }
 
+// A double-precision reference written from the definition (not from lbs.cpp): M = Σ w_i P_{j_i}
+// over valid joints, p' = M p, n' = normalize(M⁻ᵀ n) with the sign of det M folded in as lbs.hpp
+// documents (mirrored blends keep normals outward).
+void reference_vertex(const scene::Primitive& prim, const std::vector<glm::mat4>& palette, size_t v,
+                      glm::dvec3& position, glm::dvec3& normal) {
+  glm::dmat4 m(0.0);
+  auto add = [&](const glm::u16vec4& j, const glm::vec4& w) {
+    for (int i = 0; i < 4; ++i)
+      if (j[i] < palette.size()) m += static_cast<double>(w[i]) * glm::dmat4(palette[j[i]]);
+  };
+  add(prim.joints0[v], prim.weights0[v]);
+  if (!prim.joints1.empty()) add(prim.joints1[v], prim.weights1[v]);
+  position = glm::dvec3(m * glm::dvec4(glm::dvec3(prim.positions[v]), 1.0));
+  const glm::dmat3 upper(m);
+  glm::dvec3 r = glm::transpose(glm::inverse(upper)) * glm::dvec3(prim.normals[v]);
+  if (glm::determinant(upper) < 0.0) r = -r;
+  normal = glm::normalize(r);
+}
+
+// Many vertices with random rigid-and-scaled joints: exercises the unchecked kernel (all joints in
+// range, no morphs), its 16-byte stores that spill into the next vertex, and the last vertex's
+// exact store; and, with one joint index out of range, the checked per-vertex path.
+scene::Primitive random_primitive(size_t count, bool eight, uint32_t seed, size_t joints) {
+  uint32_t state = seed;
+  auto next = [&] {
+    state = state * 1664525u + 1013904223u;
+    return static_cast<float>(state >> 8) / 16777216.0f;
+  };
+  scene::Primitive prim;
+  for (size_t v = 0; v < count; ++v) {
+    prim.positions.push_back({next() * 4 - 2, next() * 4 - 2, next() * 4 - 2});
+    prim.normals.push_back(glm::normalize(glm::vec3(next() - 0.5f, next() - 0.5f, next() - 0.5f) + 0.01f));
+    auto influences = [&](std::vector<glm::u16vec4>& j, std::vector<glm::vec4>& w, float share) {
+      const glm::vec4 raw(next() + 0.1f, next(), next(), next() * 0.5f);
+      w.push_back(share * raw / (raw.x + raw.y + raw.z + raw.w));
+      j.push_back(glm::u16vec4(static_cast<uint16_t>(next() * joints), static_cast<uint16_t>(next() * joints),
+                               static_cast<uint16_t>(next() * joints),
+                               static_cast<uint16_t>(next() * joints)));
+    };
+    influences(prim.joints0, prim.weights0, eight ? 0.7f : 1.0f);
+    if (eight) influences(prim.joints1, prim.weights1, 0.3f);
+  }
+  return prim;
+}
+
+std::vector<glm::mat4> random_palette(size_t joints) {
+  std::vector<glm::mat4> palette;
+  for (size_t k = 0; k < joints; ++k) {
+    // Rotations at most 1.3 rad apart, so every blend has det M well above 0 (a blend of rotations
+    // half a turn apart can be singular, where the sign of det is a rounding accident).
+    const float a = 0.12f * static_cast<float>(k);
+    glm::mat4 m = glm::rotate(glm::mat4(1.0f), a, glm::normalize(glm::vec3(1, 2 + a, 3 - a)));
+    m = glm::translate(glm::mat4(1.0f), {a, -a, 0.5f * a}) * m *
+        scale(1, 1 + 0.1f * static_cast<float>(k), 1);
+    palette.push_back(m);
+  }
+  return palette;
+}
+
+void expect_matches_reference(const scene::Primitive& prim, const std::vector<glm::mat4>& palette) {
+  std::vector<glm::vec3> positions, normals;
+  skin_primitive(prim, palette, {}, positions, &normals);
+  ASSERT_EQ(positions.size(), prim.positions.size());
+  ASSERT_EQ(normals.size(), prim.positions.size());
+  std::vector<glm::vec3> positions_only;
+  skin_primitive(prim, palette, {}, positions_only, nullptr);
+  for (size_t v = 0; v < prim.positions.size(); ++v) {
+    glm::dvec3 want_p, want_n;
+    reference_vertex(prim, palette, v, want_p, want_n);
+    expect_vec(positions[v], glm::vec3(want_p), 2e-5f * std::max(1.0f, glm::length(glm::vec3(want_p))));
+    expect_vec(normals[v], glm::vec3(want_n), 2e-5f);
+    EXPECT_EQ(positions_only[v], positions[v]) << v;  // the same kernel with and without normals
+  }
+}
+
+TEST(Lbs, ManyVerticesFourInfluencesMatchTheDoubleReference) {
+  expect_matches_reference(random_primitive(301, false, 5u, 12), random_palette(12));
+}
+
+TEST(Lbs, ManyVerticesEightInfluencesMatchTheDoubleReference) {
+  expect_matches_reference(random_primitive(97, true, 9u, 12), random_palette(12));
+}
+
+TEST(Lbs, OneJointOutOfRangeUsesTheCheckedPathForTheSameResults) {
+  scene::Primitive prim = random_primitive(64, false, 3u, 12);
+  std::vector<glm::vec3> fast, checked;
+  const std::vector<glm::mat4> palette = random_palette(12);
+  skin_primitive(prim, palette, {}, fast, nullptr);
+  prim.joints0[40].w = 500;  // that influence now contributes nothing
+  prim.weights0[40].w = 0.0f;
+  skin_primitive(prim, palette, {}, checked, nullptr);
+  ASSERT_EQ(fast.size(), checked.size());
+  for (size_t v = 0; v < fast.size(); ++v)
+    if (v != 40) {
+      EXPECT_EQ(fast[v], checked[v]) << v;
+    }
+  expect_matches_reference(prim, palette);
+}
+
 }  // namespace
