@@ -26,7 +26,50 @@ bool bounds_of(const scene::Asset& asset, int scene, int animation, PoseSource& 
   return any;
 }
 
+// Depth first from the scene's roots, children in file order; the node list is acyclic (the loader
+// rejects cycles and second parents) but an explicit stack keeps a 100 000-deep chain off the C stack.
+int first_node_with_camera(const scene::Asset& asset, int scene, int camera) {
+  if (scene < 0 || scene >= static_cast<int>(asset.scenes.size())) return -1;
+  const std::vector<int>& roots = asset.scenes[static_cast<size_t>(scene)].roots;
+  std::vector<int> stack(roots.rbegin(), roots.rend());
+  while (!stack.empty()) {
+    const int n = stack.back();
+    stack.pop_back();
+    const scene::Node& node = asset.nodes[static_cast<size_t>(n)];
+    if (node.camera == camera) return n;
+    stack.insert(stack.end(), node.children.rbegin(), node.children.rend());
+  }
+  return -1;
+}
+
 }  // namespace
+
+bool is_file_camera(const std::string& text) {
+  return !text.empty() && text.size() <= 9 &&
+         std::all_of(text.begin(), text.end(), [](char c) { return c >= '0' && c <= '9'; });
+}
+
+std::string find_file_camera(const std::string& text, const scene::Asset& asset, int scene, FileCamera& out) {
+  const long index = std::stol(text);
+  const long count = static_cast<long>(asset.cameras.size());
+  if (index >= count)
+    return "--camera " + text + ": the file has " +
+           (count == 0 ? std::string("no cameras") : std::to_string(count) + " camera" + (count == 1 ? "" : "s") +
+                                                         " (0.." + std::to_string(count - 1) + ")");
+  out.camera = static_cast<int>(index);
+  out.node = first_node_with_camera(asset, scene, out.camera);
+  if (out.node < 0)
+    return "--camera " + text + ": no node of scene " + std::to_string(scene) + " uses camera " + text;
+  const scene::Camera& lens = asset.cameras[static_cast<size_t>(index)];
+  out.aspect = lens.perspective ? lens.aspect : (lens.ymag > 0.0f ? lens.xmag / lens.ymag : 0.0f);
+  return {};
+}
+
+gpu::Camera file_camera_view(const scene::Asset& asset, const FileCamera& file, const anim::Pose& pose) {
+  const glm::mat4 world =
+      static_cast<size_t>(file.node) < pose.world.size() ? pose.world[static_cast<size_t>(file.node)] : glm::mat4(1.0f);
+  return gpu::camera_from_gltf(asset.cameras[static_cast<size_t>(file.camera)], world);
+}
 
 std::string camera_from_option(const std::string& text, const scene::Asset& asset, int scene, int animation,
                                PoseSource& poses, const std::vector<float>& times, float aspect,

@@ -171,6 +171,22 @@ int run_info(const Args& args) {
   }
   std::printf("materials: %zu, textures: %zu, images: %zu, cameras: %zu\n", a.materials.size(),
               a.textures.size(), a.images.size(), a.cameras.size());
+  for (size_t i = 0; i < a.cameras.size(); ++i) {  // what `render --camera N` would use
+    const scene::Camera& c = a.cameras[i];
+    std::string nodes;
+    for (size_t n = 0; n < a.nodes.size(); ++n)
+      if (a.nodes[n].camera == static_cast<int>(i)) nodes += (nodes.empty() ? "" : ", ") + std::to_string(n);
+    const char* plural = nodes.find(',') != std::string::npos ? "s" : "";
+    if (nodes.empty()) nodes = "(none)";
+    char lens[96];
+    if (c.perspective && c.aspect > 0.0f)
+      std::snprintf(lens, sizeof lens, "perspective, yfov %.1f degrees, aspect %g", glm::degrees(c.yfov), c.aspect);
+    else if (c.perspective)
+      std::snprintf(lens, sizeof lens, "perspective, yfov %.1f degrees", glm::degrees(c.yfov));
+    else
+      std::snprintf(lens, sizeof lens, "orthographic, %g x %g", 2.0 * c.xmag, 2.0 * c.ymag);
+    std::printf("  camera %zu %s: %s, on node%s %s\n", i, quoted(c.name).c_str(), lens, plural, nodes.c_str());
+  }
   std::printf("warnings: %zu\n", a.warnings.size());
   for (const auto& w : a.warnings) std::printf("  %s\n", w.c_str());
   return 0;

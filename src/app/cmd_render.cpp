@@ -15,6 +15,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <memory>
@@ -39,8 +40,9 @@ CommandSpec make_spec() {
           {"size", "WxH", "image size in pixels (default 512x512)"},
           {"backend", "B", "auto | egl | osmesa (default auto: EGL, else OSMesa)"},
           {"camera", "C",
-           "auto (frame the whole animation) or EX,EY,EZ,TX,TY,TZ,FOVY: eye, target, vertical "
-           "field of view in degrees, +Y up"},
+           "auto (frame the whole animation), EX,EY,EZ,TX,TY,TZ,FOVY: eye, target, vertical "
+           "field of view in degrees, +Y up, or N: the file's camera N, seen from (and moving with) the "
+           "first node of the scene that uses it; without --size the image takes its aspect ratio"},
           {"background", "RRGGBB", "background colour, sRGB hex (default 30343c)"},
           {"output", "PATTERN",
            "output files with a frame number, e.g. out/walk_%04d.png (default "
@@ -152,7 +154,20 @@ int run_render(const Args& args) {
   if (crowd_mode) crowd = std::make_unique<Crowd>(asset, scene, crowd_options);
   gpu::Camera camera;
   const std::string camera_text = opt.value_or("camera", "auto");
-  if (crowd && camera_text == "auto") {
+  FileCamera file_camera;
+  if (is_file_camera(camera_text)) {
+    if (std::string e = find_file_camera(camera_text, asset, scene, file_camera); !e.empty())
+      return fail_usage("render", model + ": " + e);
+    if (file_camera.aspect > 0.0f && !opt.has("size")) {
+      width = std::clamp(static_cast<int>(std::lround(height * file_camera.aspect)), 1, 16384);
+      render_options.width = width;
+    } else if (file_camera.aspect > 0.0f && !quiet &&
+               std::fabs(file_camera.aspect - static_cast<float>(width) / height) > 1e-3f * file_camera.aspect) {
+      std::fprintf(stderr,
+                   "warning: camera %d is made for aspect ratio %g, the image's is %g: its vertical view is kept\n",
+                   file_camera.camera, file_camera.aspect, static_cast<double>(width) / height);
+    }
+  } else if (crowd && camera_text == "auto") {
     glm::vec3 lo, hi;
     crowd->bounds(lo, hi);
     camera = gpu::frame_bounds(lo, hi, static_cast<float>(width) / height);
@@ -182,14 +197,15 @@ int run_render(const Args& args) {
 
   for (int i = 0; i < frames; ++i) {
     const auto t0 = Clock::now();
+    // A crowd evaluates its own instances; the pose is still needed when the file's camera moves.
+    const anim::Pose* pose = crowd && file_camera.camera < 0 ? nullptr : &poses.evaluate(times[i]);
+    if (file_camera.camera >= 0) camera = file_camera_view(asset, file_camera, *pose);
     if (crowd) {
       crowd->evaluate(times[i]);
       if (std::string e = crowd->draw(session.renderer(), camera, render_options); !e.empty())
         return fail_usage("render", e);
-    } else {
-      const anim::Pose& pose = poses.evaluate(times[i]);
-      if (std::string e = session.renderer().draw(asset, scene, pose, camera, render_options); !e.empty())
-        return fail_usage("render", e);
+    } else if (std::string e = session.renderer().draw(asset, scene, *pose, camera, render_options); !e.empty()) {
+      return fail_usage("render", e);
     }
     session.read_frame(frame);
     const auto t1 = Clock::now();

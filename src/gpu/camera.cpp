@@ -8,11 +8,46 @@
 namespace glskin::gpu {
 
 glm::mat4 Camera::view() const {
-  return glm::lookAt(eye, target, up);
+  return has_view_matrix ? view_matrix : glm::lookAt(eye, target, up);
 }
 
 glm::mat4 Camera::projection(float aspect) const {
-  return glm::perspective(glm::radians(fov_y_degrees), aspect > 0.0f ? aspect : 1.0f, z_near, z_far);
+  const float a = aspect > 0.0f ? aspect : 1.0f;
+  if (orthographic)
+    return glm::ortho(-half_height * a, half_height * a, -half_height, half_height, z_near, z_far);
+  if (z_far == 0.0f) return glm::infinitePerspective(glm::radians(fov_y_degrees), a, z_near);
+  return glm::perspective(glm::radians(fov_y_degrees), a, z_near, z_far);
+}
+
+Camera camera_from_gltf(const scene::Camera& lens, const glm::mat4& world) {
+  Camera camera;
+  const glm::vec3 position(world[3]);
+  glm::vec3 x(world[0]), y(world[1]);
+  const float x_length = glm::length(x);
+  y -= glm::dot(y, x) / (x_length * x_length) * x;  // Gram–Schmidt: Y loses its X part
+  const float y_length = glm::length(y);
+  glm::mat3 axes(1.0f);
+  if (std::isfinite(x_length) && std::isfinite(y_length) && x_length > 1e-12f && y_length > 1e-6f * x_length) {
+    x /= x_length;
+    y /= y_length;
+    axes = glm::mat3(x, y, glm::cross(x, y));  // right-handed even if the node mirrors
+  }
+  glm::mat4 rigid(axes);
+  rigid[3] = glm::vec4(position, 1.0f);
+  camera.has_view_matrix = true;
+  camera.view_matrix = glm::inverse(rigid);
+  camera.eye = position;
+  camera.target = position - axes[2];
+  camera.up = axes[1];
+  camera.z_near = lens.znear;
+  camera.z_far = lens.zfar;
+  if (lens.perspective) {
+    camera.fov_y_degrees = glm::degrees(lens.yfov);
+  } else {
+    camera.orthographic = true;
+    camera.half_height = lens.ymag;
+  }
+  return camera;
 }
 
 Camera frame_bounds(const glm::vec3& min, const glm::vec3& max, float aspect) {

@@ -172,3 +172,37 @@ list(APPEND more_bad "skinning_unknown|--skinning cpu|render^${TENTACLE}^--skinn
                      "crowd_option_without_crowd|needs --crowd|render^${TENTACLE}^--crowd-spacing^2"
                      "crowd_bad_count|--crowd|render^${TENTACLE}^--crowd^many")
 add_failure_cases(${more_bad})
+
+# --camera N: the file's cameras (tests/app/data/camera_quad.gltf, hand-made: a 1 x 0.5 quad at the origin,
+# facing +Z). Where each camera must put the quad, by hand: "front" sits at z = 5 with tan(yfov / 2) = 0.2,
+# so the plane z = 0 shows y in [-1, 1] over the image height and the quad covers the middle half of the
+# width and a quarter of the height; the orthographic camera (ymag 1, at z = 50) shows the same box; clip
+# "pan" moves "front" to x = 0.5 at t = 1 (the quad slides left by a quarter of the image); "wide" (aspect
+# ratio 2) hangs under a node rolled 90 degrees about Z, so the quad stands upright, and with no --size the
+# image is 1024 x 512.
+if(Python3_FOUND)
+  set(CAMERA_QUAD ${CMAKE_CURRENT_SOURCE_DIR}/data/camera_quad.gltf)
+  set(PNG_BOX ${CMAKE_CURRENT_SOURCE_DIR}/png_box.py)
+  set(camera_dir ${CMAKE_CURRENT_BINARY_DIR}/file_camera)
+  file(MAKE_DIRECTORY ${camera_dir})
+  foreach(case
+      "front|256 256 64 192 96 160|--camera^0^--time^0^--size^256x256"
+      "orthographic|256 256 64 192 96 160|--camera^1^--time^0^--size^256x256"
+      "animated_halfway|256 256 32 160 96 160|--camera^0^--time^0.5^--size^256x256"
+      "animated_end|256 256 0 128 96 160|--camera^0^--time^1^--size^256x256"
+      "rolled_parent_and_aspect|1024 512 448 576 128 384|--camera^2^--time^0")
+    string(REPLACE "|" ";" parts "${case}")
+    list(GET parts 0 name)
+    list(GET parts 1 box)
+    list(GET parts 2 render_args)
+    string(REPLACE " " ";" box "${box}")
+    string(REPLACE "^" ";" render_args "${render_args}")
+    add_test(NAME app_file_camera_${name}
+      COMMAND ${Python3_EXECUTABLE} ${PNG_BOX} ${GLSKIN_BIN} ${camera_dir}/${name}.png ${box} --
+              ${CAMERA_QUAD} --backend osmesa ${render_args})
+  endforeach()
+endif()
+add_failure_cases(
+  "camera_index_past_the_end|--camera 9: the file has 4 cameras (0..3)|render^${CMAKE_CURRENT_SOURCE_DIR}/data/camera_quad.gltf^--camera^9"
+  "camera_on_no_node|--camera 3: no node of scene 0 uses camera 3|render^${CMAKE_CURRENT_SOURCE_DIR}/data/camera_quad.gltf^--camera^3"
+  "camera_in_a_file_without_cameras|--camera 0: the file has no cameras|render^${TENTACLE}^--camera^0")

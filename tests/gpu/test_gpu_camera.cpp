@@ -3,6 +3,7 @@
 
 #include <glm/glm.hpp>
 #include <glm/gtc/constants.hpp>
+#include <glm/gtc/matrix_transform.hpp>
 
 #include <cmath>
 
@@ -139,6 +140,72 @@ TEST(GpuFlatNormals, LinesAndPrimitivesWithNormalsAreUnchanged) {
   triangle.positions = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}};
   triangle.normals = {{1, 0, 0}, {1, 0, 0}, {1, 0, 0}};
   EXPECT_EQ(with_flat_normals(triangle).normals, triangle.normals);
+}
+
+// glTF cameras (spec 3.10): the node's world matrix places a camera looking down its local −Z.
+glm::mat4 node_world(const glm::vec3& position, float angle, const glm::vec3& axis, const glm::vec3& scale) {
+  glm::mat4 m(1.0f);
+  m = glm::translate(m, position);
+  m = glm::rotate(m, angle, axis);
+  return glm::scale(m, scale);
+}
+
+TEST(GpuCamera, GltfCameraLooksDownTheNodesMinusZWithItsScaleRemoved) {
+  scene::Camera lens;
+  lens.yfov = 0.5f;
+  lens.znear = 0.25f;
+  lens.zfar = 0.0f;
+  const glm::vec3 position(1, 2, 3), axis = glm::normalize(glm::vec3(1, 1, 0));
+  const float angle = 0.7f;
+  const Camera camera = camera_from_gltf(lens, node_world(position, angle, axis, {2, 3, 0.5f}));
+  // World points 4 units ahead (−Z of the node) and one unit along its +Y: with the scale removed they
+  // sit at view (0, 0, −4) and (0, 1, −4), whatever the node's scale.
+  const glm::mat4 rotation = glm::rotate(glm::mat4(1.0f), angle, axis);
+  const glm::vec3 ahead = position + glm::vec3(rotation * glm::vec4(0, 0, -4, 0));
+  const glm::vec3 above = ahead + glm::vec3(rotation * glm::vec4(0, 1, 0, 0));
+  const glm::vec4 a = camera.view() * glm::vec4(ahead, 1), b = camera.view() * glm::vec4(above, 1);
+  EXPECT_NEAR(glm::length(glm::vec3(a) - glm::vec3(0, 0, -4)), 0.0f, 1e-5f);
+  EXPECT_NEAR(glm::length(glm::vec3(b) - glm::vec3(0, 1, -4)), 0.0f, 1e-5f);
+  EXPECT_NEAR(glm::length(camera.eye - position), 0.0f, 1e-6f);
+  EXPECT_NEAR(camera.fov_y_degrees, glm::degrees(0.5f), 1e-4f);
+}
+
+TEST(GpuCamera, GltfPerspectiveWithoutZfarIsInfinite) {
+  scene::Camera lens;
+  lens.yfov = 2.0f * std::atan(0.2f);
+  lens.znear = 0.1f;
+  lens.zfar = 0.0f;
+  const Camera camera = camera_from_gltf(lens, glm::mat4(1.0f));
+  const glm::mat4 p = camera.projection(1.0f);
+  const glm::vec4 near = p * glm::vec4(0, 0, -0.1f, 1), far = p * glm::vec4(0, 0.2f * 1e6f, -1e6f, 1);
+  EXPECT_NEAR(near.z / near.w, -1.0f, 1e-5f);
+  EXPECT_LT(far.z / far.w, 1.0f);      // a million units away is still in front of the far plane
+  EXPECT_NEAR(far.y / far.w, 1.0f, 1e-4f);  // and on the top edge of the field of view
+}
+
+TEST(GpuCamera, GltfOrthographicShowsYmagUpAndTheImageAspectAcross) {
+  scene::Camera lens;
+  lens.perspective = false;
+  lens.xmag = 3.0f;
+  lens.ymag = 1.5f;
+  lens.znear = 1.0f;
+  lens.zfar = 11.0f;
+  const Camera camera = camera_from_gltf(lens, glm::mat4(1.0f));
+  const glm::mat4 p = camera.projection(2.0f);
+  const glm::vec4 corner = p * glm::vec4(3.0f, 1.5f, -6.0f, 1);  // x = ymag · aspect, y = ymag
+  EXPECT_NEAR(corner.x / corner.w, 1.0f, 1e-6f);
+  EXPECT_NEAR(corner.y / corner.w, 1.0f, 1e-6f);
+  EXPECT_NEAR(corner.z / corner.w, 0.0f, 1e-6f);  // halfway between near 1 and far 11
+  EXPECT_FLOAT_EQ(corner.w, 1.0f);                // no perspective divide
+}
+
+TEST(GpuCamera, GltfCameraOnADegenerateNodeStillLooksDownMinusZ) {
+  scene::Camera lens;
+  glm::mat4 world(0.0f);
+  world[3] = glm::vec4(0, 0, 7, 1);
+  const Camera camera = camera_from_gltf(lens, world);
+  const glm::vec4 origin = camera.view() * glm::vec4(0, 0, 0, 1);
+  EXPECT_NEAR(glm::length(glm::vec3(origin) - glm::vec3(0, 0, -7)), 0.0f, 1e-6f);
 }
 
 }  // namespace
