@@ -54,8 +54,9 @@ std::string find_file_camera(const std::string& text, const scene::Asset& asset,
   const long count = static_cast<long>(asset.cameras.size());
   if (index >= count)
     return "--camera " + text + ": the file has " +
-           (count == 0 ? std::string("no cameras") : std::to_string(count) + " camera" + (count == 1 ? "" : "s") +
-                                                         " (0.." + std::to_string(count - 1) + ")");
+           (count == 0 ? std::string("no cameras")
+                       : std::to_string(count) + " camera" + (count == 1 ? "" : "s") + " (0.." +
+                             std::to_string(count - 1) + ")");
   out.camera = static_cast<int>(index);
   out.node = first_node_with_camera(asset, scene, out.camera);
   if (out.node < 0)
@@ -66,8 +67,9 @@ std::string find_file_camera(const std::string& text, const scene::Asset& asset,
 }
 
 gpu::Camera file_camera_view(const scene::Asset& asset, const FileCamera& file, const anim::Pose& pose) {
-  const glm::mat4 world =
-      static_cast<size_t>(file.node) < pose.world.size() ? pose.world[static_cast<size_t>(file.node)] : glm::mat4(1.0f);
+  const glm::mat4 world = static_cast<size_t>(file.node) < pose.world.size()
+                              ? pose.world[static_cast<size_t>(file.node)]
+                              : glm::mat4(1.0f);
   return gpu::camera_from_gltf(asset.cameras[static_cast<size_t>(file.camera)], world);
 }
 

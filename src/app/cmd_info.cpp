@@ -180,12 +180,14 @@ int run_info(const Args& args) {
     if (nodes.empty()) nodes = "(none)";
     char lens[96];
     if (c.perspective && c.aspect > 0.0f)
-      std::snprintf(lens, sizeof lens, "perspective, yfov %.1f degrees, aspect %g", glm::degrees(c.yfov), c.aspect);
+      std::snprintf(lens, sizeof lens, "perspective, yfov %.1f degrees, aspect %g", glm::degrees(c.yfov),
+                    c.aspect);
     else if (c.perspective)
       std::snprintf(lens, sizeof lens, "perspective, yfov %.1f degrees", glm::degrees(c.yfov));
     else
       std::snprintf(lens, sizeof lens, "orthographic, %g x %g", 2.0 * c.xmag, 2.0 * c.ymag);
-    std::printf("  camera %zu %s: %s, on node%s %s\n", i, quoted(c.name).c_str(), lens, plural, nodes.c_str());
+    std::printf("  camera %zu %s: %s, on node%s %s\n", i, quoted(c.name).c_str(), lens, plural,
+                nodes.c_str());
   }
   std::printf("warnings: %zu\n", a.warnings.size());
   for (const auto& w : a.warnings) std::printf("  %s\n", w.c_str());

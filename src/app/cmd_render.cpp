@@ -162,10 +162,12 @@ int run_render(const Args& args) {
       width = std::clamp(static_cast<int>(std::lround(height * file_camera.aspect)), 1, 16384);
       render_options.width = width;
     } else if (file_camera.aspect > 0.0f && !quiet &&
-               std::fabs(file_camera.aspect - static_cast<float>(width) / height) > 1e-3f * file_camera.aspect) {
-      std::fprintf(stderr,
-                   "warning: camera %d is made for aspect ratio %g, the image's is %g: its vertical view is kept\n",
-                   file_camera.camera, file_camera.aspect, static_cast<double>(width) / height);
+               std::fabs(file_camera.aspect - static_cast<float>(width) / height) >
+                   1e-3f * file_camera.aspect) {
+      std::fprintf(
+          stderr,
+          "warning: camera %d is made for aspect ratio %g, the image's is %g: its vertical view is kept\n",
+          file_camera.camera, file_camera.aspect, static_cast<double>(width) / height);
     }
   } else if (crowd && camera_text == "auto") {
     glm::vec3 lo, hi;
@@ -204,7 +206,8 @@ int run_render(const Args& args) {
       crowd->evaluate(times[i]);
       if (std::string e = crowd->draw(session.renderer(), camera, render_options); !e.empty())
         return fail_usage("render", e);
-    } else if (std::string e = session.renderer().draw(asset, scene, *pose, camera, render_options); !e.empty()) {
+    } else if (std::string e = session.renderer().draw(asset, scene, *pose, camera, render_options);
+               !e.empty()) {
       return fail_usage("render", e);
     }
     session.read_frame(frame);

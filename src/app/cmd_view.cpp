@@ -22,6 +22,8 @@ const CommandSpec kSpec = {
         {"joint", "NAME|NODE", "pick this joint at the start (its axes and TRS are shown)"},
         {"size", "WxH", "window size in pixels (default 1280x800)"},
         {"background", "RRGGBB", "background colour, sRGB hex (default 30343c, as render)"},
+        {"skinning", "lbs|dqs",
+         "start with linear blend or dual quaternion skinning (default lbs; D switches)"},
         {"demo", "NAME", "show a lecture demo instead of a model (see glskin demo --list)"},
         {"time", "T", "start paused at T seconds (as render --time)"},
         {"blend-weights", "W0,W1,...",
@@ -65,6 +67,8 @@ int run_view(const Args& args) {
     return fail_usage("view", "--then-size " + *s + ": expected WxH, e.g. 333x207");
   if (auto c = opt.value("background"); c && !parse_rgb_hex(*c, options.background))
     return fail_usage("view", "--background " + *c + ": expected a hex colour RRGGBB");
+  if (auto k = opt.value("skinning"); k && !gpu::parse_skinning(*k, options.skinning))
+    return fail_usage("view", "--skinning " + *k + ": expected lbs or dqs");
   if (auto t = opt.value("time")) {
     float time = 0.0f;
     if (!parse_float(*t, time)) return fail_usage("view", "--time " + *t + ": expected a time in seconds");

@@ -27,7 +27,8 @@ Camera camera_from_gltf(const scene::Camera& lens, const glm::mat4& world) {
   y -= glm::dot(y, x) / (x_length * x_length) * x;  // Gram–Schmidt: Y loses its X part
   const float y_length = glm::length(y);
   glm::mat3 axes(1.0f);
-  if (std::isfinite(x_length) && std::isfinite(y_length) && x_length > 1e-12f && y_length > 1e-6f * x_length) {
+  if (std::isfinite(x_length) && std::isfinite(y_length) && x_length > 1e-12f &&
+      y_length > 1e-6f * x_length) {
     x /= x_length;
     y /= y_length;
     axes = glm::mat3(x, y, glm::cross(x, y));  // right-handed even if the node mirrors

@@ -1,9 +1,11 @@
-// Vertex normals as short lines, from CPU skinning (skin::skin_primitive) of the current pose: the
-// GPU keeps its skinned normals in the vertex shader, and the CPU reference gives the same formula.
+// Vertex normals as short lines, from CPU skinning (skin::skin_primitive or skin_primitive_dqs, as
+// the view draws) of the current pose: the GPU keeps its skinned normals in the vertex shader, and
+// the CPU reference gives the same formula.
 #pragma once
 
 #include "anim/pose.hpp"
 #include "gpu/debug_lines.hpp"
+#include "gpu/skinning.hpp"
 #include "scene/asset.hpp"
 
 #include <glm/glm.hpp>
@@ -15,12 +17,12 @@ class NormalsOverlay {
  public:
   // Appends a line of `length` world units along each vertex normal of every mesh node in scene
   // `scene`, at most `max_lines` in all (big meshes are thinned evenly). Reuses its buffers.
-  void add(const scene::Asset& asset, int scene, const anim::Pose& pose, float length, size_t max_lines,
-           gpu::DebugLines& lines);
+  void add(const scene::Asset& asset, int scene, const anim::Pose& pose, gpu::Skinning skinning, float length,
+           size_t max_lines, gpu::DebugLines& lines);
 
  private:
-  void add_node(const scene::Asset& asset, int node, const anim::Pose& pose, float length, size_t stride,
-                gpu::DebugLines& lines, int depth);
+  void add_node(const scene::Asset& asset, int node, const anim::Pose& pose, gpu::Skinning skinning,
+                float length, size_t stride, gpu::DebugLines& lines, int depth);
 
   std::vector<glm::vec3> positions_;
   std::vector<glm::vec3> normals_;

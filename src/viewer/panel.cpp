@@ -194,11 +194,10 @@ void display_section(ViewState& state) {
   ImGui::SameLine();
   ImGui::SetNextItemWidth(-1.0f);
   ImGui::SliderFloat("##normal_length", &state.normal_length, 0.005f, 0.3f, "length %.3f");
-  // Only LBS exists in gpu::Renderer today; the combo is the hook for a second method.
-  int method = static_cast<int>(state.skinning);
+  int method = state.skinning == gpu::Skinning::Dqs ? 1 : 0;
   ImGui::SetNextItemWidth(-1.0f);
-  ImGui::Combo("##skinning", &method, "skinning: linear blend (GPU)\0");
-  state.skinning = static_cast<SkinningMethod>(method);
+  ImGui::Combo("##skinning", &method, "skinning: linear blend (GPU)\0skinning: dual quaternion (GPU)\0");
+  state.skinning = method == 1 ? gpu::Skinning::Dqs : gpu::Skinning::Lbs;
 }
 
 void joint_section(ViewState& state, const Model& model, const anim::Pose& pose) {
@@ -313,6 +312,7 @@ void draw_help(ViewState& state) {
       {"B", "bind pose on / off"},
       {"K / X", "skeleton / joint axes"},
       {"W / N", "wireframe / normals"},
+      {"D", "dual quaternion / linear blend skinning"},
       {"P", "screenshot (glskin_view_NNNN.png)"},
       {"V", "vsync on / off"},
       {"Tab", "panel on / off"},

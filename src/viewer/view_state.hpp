@@ -2,16 +2,14 @@
 // last frame and the messages. The app loop owns it; the panel and the key bindings edit it.
 #pragma once
 
+#include "gpu/skinning.hpp"
+
 #include <glm/glm.hpp>
 
 #include <string>
 #include <vector>
 
 namespace glskin::viewer {
-
-// Skinning methods the viewer can switch between. gpu::Renderer has linear blend skinning only; a
-// second method (dual quaternions) plugs in here and in the panel's combo when the renderer has it.
-enum class SkinningMethod { Linear };
 
 struct Stats {
   double evaluate_us = 0.0;   // CPU animation evaluation of the last frame
@@ -28,9 +26,9 @@ struct ViewState {
   bool show_axes = false;
   bool wireframe = false;
   bool show_normals = false;
-  float normal_length = 0.05f;  // fraction of the model's bounding radius
-  SkinningMethod skinning = SkinningMethod::Linear;
-  int selected_joint = -1;  // index into Model::joint_nodes
+  float normal_length = 0.05f;                  // fraction of the model's bounding radius
+  gpu::Skinning skinning = gpu::Skinning::Lbs;  // D or the panel switches LBS / DQS
+  int selected_joint = -1;                      // index into Model::joint_nodes
   bool vsync = true;
   // Blend mode: every clip at once, weighted (viewer::BlendMixer); one weight per clip of the file.
   bool blend = false;

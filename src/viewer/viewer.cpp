@@ -202,6 +202,7 @@ int App::open() {
   }
   imgui_ready_ = true;
   if (options_.no_ui) state_.show_panel = false;
+  state_.skinning = options_.skinning;
   state_.vsync = window_->vsync();
   window_->framebuffer_size(width_, height_);
   view_width_ = state_.show_panel ? std::max(1, width_ - static_cast<int>(kPanelWidth)) : width_;
@@ -383,6 +384,9 @@ void App::handle_keys() {
       case GLFW_KEY_N:
         state_.show_normals = !state_.show_normals;
         break;
+      case GLFW_KEY_D:
+        state_.skinning = state_.skinning == gpu::Skinning::Dqs ? gpu::Skinning::Lbs : gpu::Skinning::Dqs;
+        break;
       case GLFW_KEY_V:
         state_.vsync = !state_.vsync;
         actions_.set_vsync = true;
@@ -518,6 +522,7 @@ void App::draw_frame() {
   render_options.width = view_width_;
   render_options.height = height_;
   render_options.background = options_.background;
+  render_options.skinning = state_.skinning;
   const float aspect = static_cast<float>(view_width_) / height_;
   gpu::Framebuffer& fb = renderer_->framebuffer();
 
@@ -540,8 +545,8 @@ void App::draw_frame() {
     const glm::mat4 vp = camera_.camera().projection(aspect) * camera_.camera().view();
     if (state_.show_normals) {
       normal_lines_->clear();
-      normals_.add(*model_.asset, model_.scene, *pose_, state_.normal_length * model_radius_, kMaxNormalLines,
-                   *normal_lines_);
+      normals_.add(*model_.asset, model_.scene, *pose_, state_.skinning, state_.normal_length * model_radius_,
+                   kMaxNormalLines, *normal_lines_);
       normal_lines_->draw(vp, false, 1.0f);
     }
     const bool skeleton = state_.show_skeleton || state_.selected_joint >= 0;

@@ -1,6 +1,8 @@
 // `glskin view`: the interactive window. cmd_view.cpp parses the command line into ViewerOptions.
 #pragma once
 
+#include "gpu/skinning.hpp"
+
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -15,6 +17,7 @@ struct ViewerOptions {
   std::string joint;      // a joint to pick at the start: its node name or node index
   int width = 1280, height = 800;
   uint32_t background = 0x30343c;
+  gpu::Skinning skinning = gpu::Skinning::Lbs;  // at the start (D and the panel switch it)
   // Scripting, for tests and batch pictures:
   std::optional<float> time;  // paused at this time (seconds), as `glskin render --time`
   int exit_after_frames = 0;  // > 0: render this many frames, then exit 0

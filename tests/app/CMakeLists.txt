@@ -206,3 +206,4 @@ add_failure_cases(
   "camera_index_past_the_end|--camera 9: the file has 4 cameras (0..3)|render^${CMAKE_CURRENT_SOURCE_DIR}/data/camera_quad.gltf^--camera^9"
   "camera_on_no_node|--camera 3: no node of scene 0 uses camera 3|render^${CMAKE_CURRENT_SOURCE_DIR}/data/camera_quad.gltf^--camera^3"
   "camera_in_a_file_without_cameras|--camera 0: the file has no cameras|render^${TENTACLE}^--camera^0")
+add_failure_cases("view_skinning_unknown|--skinning cpu|view^${TENTACLE}^--skinning^cpu")

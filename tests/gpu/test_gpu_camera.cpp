@@ -179,7 +179,7 @@ TEST(GpuCamera, GltfPerspectiveWithoutZfarIsInfinite) {
   const glm::mat4 p = camera.projection(1.0f);
   const glm::vec4 near = p * glm::vec4(0, 0, -0.1f, 1), far = p * glm::vec4(0, 0.2f * 1e6f, -1e6f, 1);
   EXPECT_NEAR(near.z / near.w, -1.0f, 1e-5f);
-  EXPECT_LT(far.z / far.w, 1.0f);      // a million units away is still in front of the far plane
+  EXPECT_LT(far.z / far.w, 1.0f);           // a million units away is still in front of the far plane
   EXPECT_NEAR(far.y / far.w, 1.0f, 1e-4f);  // and on the top edge of the field of view
 }
 

@@ -50,6 +50,10 @@ viewer_test(ik_two_bone_matches_render scripted ${GLSKIN_BIN} ${VIEWER_OUT} ik_t
             --ik-chain Joint2,Joint4 --ik-target 0.6,2.6,0.4 -- --ik-chain Joint2,Joint4 --ik-target 0.6,2.6,0.4)
 viewer_test(ik_dls_matches_render scripted ${GLSKIN_BIN} ${VIEWER_OUT} ik_dls ${TENTACLE} 256x256 1.3
             --ik-chain Joint1,Joint4 --ik-target 1.0,2.5,0.5 -- --ik-chain Joint1,Joint4 --ik-target 1.0,2.5,0.5)
+# Dual quaternion skinning (1.8 % of this picture differs from LBS): from the start, and switched on by D.
+viewer_test(skinning_dqs_matches_render scripted ${GLSKIN_BIN} ${VIEWER_OUT} dqs ${TENTACLE} 256x256 0.7
+            --skinning dqs -- --skinning dqs)
+viewer_test(key_d_switches_to_dqs keys ${GLSKIN_BIN} ${VIEWER_OUT} ${TENTACLE} 256x256 0.7 D 0.7 --skinning dqs)
 viewer_test(key_w_wireframe wireframe ${GLSKIN_BIN} ${VIEWER_OUT} ${TENTACLE} 256x256 0.7)
 viewer_test(key_p_screenshots_never_overwrite screenshot_key ${GLSKIN_BIN} ${VIEWER_OUT} ${TENTACLE})
 viewer_test(opens_without_a_model empty ${GLSKIN_BIN} ${VIEWER_OUT})
