@@ -10,6 +10,7 @@
 #include "skin/dqs.hpp"
 #include "skin/lbs.hpp"
 
+#include <cstdint>
 #include <cstdio>
 #include <filesystem>
 #include <memory>
@@ -18,6 +19,9 @@
 
 namespace glskin::app {
 namespace {
+
+// Skinned vertices one `pose` run may write, over all times: about 4 GB of JSON.
+constexpr uint64_t kMaxPoseVertices = uint64_t{1} << 27;
 
 CommandSpec make_spec() {
   CommandSpec spec = {
@@ -37,6 +41,7 @@ CommandSpec make_spec() {
           {"normals", "", "also write skinned world-space normals (\"normals\")"},
           {"output", "FILE", "write the JSON to FILE instead of standard output"},
           {"overwrite", "", "replace FILE when it exists"},
+          {"quiet", "", "print nothing on stderr but errors (no load warnings)"},
           {"skinning", "lbs|dqs", "linear blend (default) or dual-quaternion skinning of the positions"},
       },
       1,
@@ -78,7 +83,7 @@ int run_pose(const Args& args) {
 
   const std::string path = opt.positional()[0];
   scene::Asset asset;
-  if (std::string e = load_model(path, asset, /*quiet=*/false); !e.empty()) return fail_usage("pose", e);
+  if (std::string e = load_model(path, asset, opt.has("quiet")); !e.empty()) return fail_usage("pose", e);
   int animation = -1, scene = 0;
   if (std::string e = select_animation(asset, opt.value_or("animation", ""), animation); !e.empty())
     return fail_usage("pose", e);
@@ -88,6 +93,23 @@ int run_pose(const Args& args) {
   PoseSource poses;
   if (std::string e = poses.init(asset, animation, opt); !e.empty()) return fail_usage("pose", e);
 
+  // Several nodes may instance one mesh, so a small file can ask for far more output than its decode
+  // budget allowed in memory: count before writing anything. Real models are far below the limit
+  // (CesiumMan: 3 273 vertices, a thousand times is 3.3 M).
+  const std::vector<int> in_scene = scene::scene_nodes(asset, scene);
+  uint64_t per_frame = 0, instances = 0;
+  for (int n : in_scene) {
+    const scene::Node& node = asset.nodes[n];
+    if (node.mesh < 0 || node.skin < 0) continue;
+    ++instances;
+    for (const scene::Primitive& p : asset.meshes[node.mesh].primitives) per_frame += p.positions.size();
+  }
+  if (per_frame * times.size() > kMaxPoseVertices)
+    return fail_usage("pose", path + ": " + std::to_string(times.size()) + " time" + (times.size() == 1 ? "" : "s") +
+                                  " x " + std::to_string(instances) + " skinned mesh instances = " +
+                                  std::to_string(per_frame * times.size()) + " vertices to write, over pose's limit of " +
+                                  std::to_string(kMaxPoseVertices));
+
   std::FILE* out = stdout;
   std::unique_ptr<std::FILE, int (*)(std::FILE*)> file(nullptr, std::fclose);
   if (!output.empty()) {
@@ -96,7 +118,6 @@ int run_pose(const Args& args) {
     out = file.get();
   }
 
-  const std::vector<int> in_scene = scene::scene_nodes(asset, scene);
   std::vector<char> shown(asset.nodes.size(), 0);
   for (int n : in_scene) shown[n] = 1;
 
