@@ -9,6 +9,7 @@
 #include "scene/hierarchy.hpp"
 #include "skin/dqs.hpp"
 #include "skin/lbs.hpp"
+#include "skin/morph.hpp"
 
 #include <cstdint>
 #include <cstdio>
@@ -20,7 +21,7 @@
 namespace glskin::app {
 namespace {
 
-// Skinned vertices one `pose` run may write, over all times: about 4 GB of JSON.
+// Vertices one `pose` run may write, over all times: about 4 GB of JSON.
 constexpr uint64_t kMaxPoseVertices = uint64_t{1} << 27;
 
 CommandSpec make_spec() {
@@ -32,13 +33,15 @@ CommandSpec make_spec() {
       "   \"frames\": [{\"time\", \"nodes\": [16 numbers, column-major world matrix | null per node],\n"
       "               \"meshes\": [{\"node\", \"mesh\", \"primitive\", \"skin\", \"positions\": [x0, y0, z0, "
       "...]}]}]}\n"
-      "`positions` are the world-space skinned positions of each primitive of a skinned node (linear blend\n"
-      "skinning, morph targets first); nodes outside the scene are null.",
+      "`positions` are the world-space positions of each primitive of every mesh node of the scene: morph\n"
+      "targets first, then skinning (linear blend unless --skinning dqs) for a node with a skin (\"skin\" "
+      "its\n"
+      "index), else the node's world matrix (\"skin\": null); nodes outside the scene are null.",
       {
           {"animation", "INDEX|NAME", "animation to evaluate, or 'none' for the rest pose (default 0)"},
           {"times", "T0,T1,...", "times in seconds (default 0); clamped to the clip's keys"},
           {"scene", "N", "scene (default: the file's default scene)"},
-          {"normals", "", "also write skinned world-space normals (\"normals\")"},
+          {"normals", "", "also write world-space normals (\"normals\")"},
           {"output", "FILE", "write the JSON to FILE instead of standard output"},
           {"overwrite", "", "replace FILE when it exists"},
           {"quiet", "", "print nothing on stderr but errors (no load warnings)"},
@@ -51,6 +54,18 @@ CommandSpec make_spec() {
 }
 
 const CommandSpec kSpec = make_spec();
+
+// Moves positions (and normals, by the inverse-transpose, renormalized) from a node's space to the world.
+void to_world(const glm::mat4& world, std::vector<glm::vec3>& positions, std::vector<glm::vec3>* normals) {
+  for (glm::vec3& p : positions) p = glm::vec3(world * glm::vec4(p, 1.0f));
+  if (normals == nullptr) return;
+  const glm::mat3 normal_matrix = glm::transpose(glm::inverse(glm::mat3(world)));
+  for (glm::vec3& n : *normals) {
+    const glm::vec3 moved = normal_matrix * n;
+    const float len = glm::length(moved);
+    n = len > 0.0f ? moved / len : moved;
+  }
+}
 
 void write_vec3s(JsonWriter& json, const std::vector<glm::vec3>& v) {
   json.begin_array();
@@ -100,14 +115,15 @@ int run_pose(const Args& args) {
   uint64_t per_frame = 0, instances = 0;
   for (int n : in_scene) {
     const scene::Node& node = asset.nodes[n];
-    if (node.mesh < 0 || node.skin < 0) continue;
+    if (node.mesh < 0) continue;
     ++instances;
     for (const scene::Primitive& p : asset.meshes[node.mesh].primitives) per_frame += p.positions.size();
   }
   if (per_frame * times.size() > kMaxPoseVertices)
-    return fail_usage("pose", path + ": " + std::to_string(times.size()) + " time" + (times.size() == 1 ? "" : "s") +
-                                  " x " + std::to_string(instances) + " skinned mesh instances = " +
-                                  std::to_string(per_frame * times.size()) + " vertices to write, over pose's limit of " +
+    return fail_usage("pose", path + ": " + std::to_string(times.size()) + " time" +
+                                  (times.size() == 1 ? "" : "s") + " x " + std::to_string(instances) +
+                                  " mesh instances = " + std::to_string(per_frame * times.size()) +
+                                  " vertices to write, over pose's limit of " +
                                   std::to_string(kMaxPoseVertices));
 
   std::FILE* out = stdout;
@@ -163,15 +179,23 @@ int run_pose(const Args& args) {
     json.begin_array();
     for (int n : in_scene) {
       const scene::Node& node = asset.nodes[n];
-      if (node.mesh < 0 || node.skin < 0) continue;
+      if (node.mesh < 0) continue;
+      const bool skinned = node.skin >= 0;
       const auto& primitives = asset.meshes[node.mesh].primitives;
       for (size_t p = 0; p < primitives.size(); ++p) {
-        if (skinning == gpu::Skinning::Dqs)
+        if (!skinned) {
+          // Unskinned (a primitive's JOINTS_0 without a node skin is ignored, as in the renderer):
+          // morphed in its own space, then moved by the node's world matrix.
+          skin::morph_primitive(primitives[p], pose.morph_weights[n], positions,
+                                with_normals ? &normals : nullptr);
+          to_world(pose.world[n], positions, with_normals ? &normals : nullptr);
+        } else if (skinning == gpu::Skinning::Dqs) {
           skin::skin_primitive_dqs(primitives[p], pose.palettes[node.skin], pose.morph_weights[n], positions,
                                    with_normals ? &normals : nullptr);
-        else
+        } else {
           skin::skin_primitive(primitives[p], pose.palettes[node.skin], pose.morph_weights[n], positions,
                                with_normals ? &normals : nullptr);
+        }
         json.begin_object();
         json.key("node");
         json.value(n);
@@ -180,7 +204,10 @@ int run_pose(const Args& args) {
         json.key("primitive");
         json.value(static_cast<int>(p));
         json.key("skin");
-        json.value(node.skin);
+        if (skinned)
+          json.value(node.skin);
+        else
+          json.null();
         json.key("positions");
         write_vec3s(json, positions);
         if (with_normals) {

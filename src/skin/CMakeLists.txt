@@ -1,7 +1,8 @@
-# glskin_skin: CPU reference skinning (LBS, DQS) and animated bounds.
+# glskin_skin: CPU reference skinning (LBS, DQS), morph targets and animated bounds.
 add_library(glskin_skin STATIC
   bounds.cpp
   dqs.cpp
   lbs.cpp
+  morph.cpp
 )
 target_link_libraries(glskin_skin PUBLIC glskin_anim)

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "skin/morph.hpp"
 #include "skin/simd.hpp"
 
 namespace glskin::skin {
@@ -103,9 +104,13 @@ void skin_primitive_dqs(const scene::Primitive& prim, const std::vector<glm::mat
   if (normals != nullptr) normals->resize(with_normals ? count : 0);
 
   const bool skinned = prim.joints0.size() == count && prim.weights0.size() == count;
-  const bool eight = skinned && prim.joints1.size() == count && prim.weights1.size() == count;
+  if (!skinned) {  // morphed only: the caller applies the node's world matrix
+    morph_primitive(prim, morph_weights, positions, normals);
+    return;
+  }
+  const bool eight = prim.joints1.size() == count && prim.weights1.size() == count;
   const size_t morphs = std::min(prim.targets.size(), morph_weights.size());
-  if (skinned) dual_quat_palette(palette, scratch.dq, scratch.rigid);
+  dual_quat_palette(palette, scratch.dq, scratch.rigid);
   const size_t joint_count = palette.size();
   // Plain pointers: each thread_local access would otherwise go through its TLS lookup.
   const math::DualQuat* dqs = scratch.dq.data();
@@ -121,15 +126,6 @@ void skin_primitive_dqs(const scene::Primitive& prim, const std::vector<glm::mat
       if (target.positions.size() == count) p += w * target.positions[v];
       if (with_normals && target.normals.size() == count) n += w * target.normals[v];
     }
-    if (!skinned) {
-      positions[v] = p;
-      if (with_normals) {
-        const float len = glm::length(n);
-        (*normals)[v] = len > 0.0f ? n / len : n;
-      }
-      continue;
-    }
-
 #if defined(__SSE2__)
     if (!eight) {  // the usual 4 influences: rigidity checked while blending, no indirection
       const glm::u16vec4 jv = prim.joints0[v];

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "skin/morph.hpp"
 #include "skin/simd.hpp"
 
 namespace glskin::skin {
@@ -136,11 +137,15 @@ void skin_primitive(const scene::Primitive& prim, const std::vector<glm::mat4>& 
   if (normals != nullptr) normals->resize(with_normals ? count : 0);
 
   const bool skinned = prim.joints0.size() == count && prim.weights0.size() == count;
-  const bool eight = skinned && prim.joints1.size() == count && prim.weights1.size() == count;
+  if (!skinned) {  // morphed only: the caller applies the node's world matrix
+    morph_primitive(prim, morph_weights, positions, normals);
+    return;
+  }
+  const bool eight = prim.joints1.size() == count && prim.weights1.size() == count;
   const size_t morphs = std::min(prim.targets.size(), morph_weights.size());
 
 #if defined(__SSE2__)
-  if (skinned && morphs == 0 && joints_below(prim.joints0, palette.size()) &&
+  if (morphs == 0 && joints_below(prim.joints0, palette.size()) &&
       (!eight || joints_below(prim.joints1, palette.size()))) {
     glm::vec3* out_n = with_normals ? normals->data() : nullptr;
     if (with_normals && eight) skin_unchecked<true, true>(prim, palette.data(), positions.data(), out_n);
@@ -160,15 +165,6 @@ void skin_primitive(const scene::Primitive& prim, const std::vector<glm::mat4>& 
       const scene::MorphTarget& target = prim.targets[t];
       if (target.positions.size() == count) p += w * target.positions[v];
       if (with_normals && target.normals.size() == count) n += w * target.normals[v];
-    }
-
-    if (!skinned) {
-      positions[v] = p;
-      if (with_normals) {
-        const float len = glm::length(n);
-        (*normals)[v] = len > 0.0f ? n / len : n;
-      }
-      continue;
     }
 
 #if defined(__SSE2__)

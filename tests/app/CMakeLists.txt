@@ -102,7 +102,7 @@ if(Python3_FOUND)
   add_test(NAME app_pose_matches_reference_tentacle_rest
     COMMAND ${Python3_EXECUTABLE} ${POSE_REFERENCE} ${GLSKIN_BIN} ${TENTACLE} none 0)
   if(GLSKIN_HAVE_SAMPLES)
-    foreach(sample SimpleSkin RiggedSimple RiggedFigure CesiumMan BoxAnimated AnimatedTriangle)
+    foreach(sample SimpleSkin RiggedSimple RiggedFigure CesiumMan BoxAnimated AnimatedTriangle SimpleMorph)
       add_test(NAME app_pose_matches_reference_${sample}
         COMMAND ${Python3_EXECUTABLE} ${POSE_REFERENCE} ${GLSKIN_BIN} ${GLSKIN_SAMPLES_DIR}/${sample}/${sample}.gltf
                 0 -1,0,0.1,0.25,0.5,0.77,1.0,1.3,2.2,6)

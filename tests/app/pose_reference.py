@@ -3,9 +3,11 @@
 
 It shares no code with glskin: it reads the file itself (JSON, data: URIs, external buffers, GLB), samples
 the animation as the glTF 2.0 spec's Appendix C says (STEP, LINEAR with slerp, CUBICSPLINE), composes
-T*R*S (or the node matrix), walks the hierarchy, builds world(joint) x inverseBind palettes and skins the
-vertices with linear blend skinning (weights renormalized to sum 1, as glskin's loader does). Then it runs
-`glskin pose` on the same file and times and compares every world matrix and skinned position.
+T*R*S (or the node matrix), walks the hierarchy, builds world(joint) x inverseBind palettes, applies morph
+targets (weights from node.weights, else mesh.weights, animated by `weights` channels) and skins the vertices
+with linear blend skinning (weights renormalized to sum 1, as glskin's loader does); an unskinned mesh is
+morphed and moved by its node's world matrix. Then it runs `glskin pose` on the same file and times and
+compares every world matrix and every mesh position.
 
 Usage: pose_reference.py GLSKIN MODEL ANIMATION TIMES [TOLERANCE]
 Exit 0 when everything agrees within TOLERANCE (default 1e-4 times the model's size), 1 otherwise.
@@ -122,8 +124,22 @@ def sample(times, values, mode, t, rotation):
     return r
 
 
+def target_count(doc, node):
+    if "mesh" not in node:
+        return 0
+    return max([len(p.get("targets", [])) for p in doc["meshes"][node["mesh"]]["primitives"]] + [0])
+
+
+def default_weights(doc, node):
+    count = target_count(doc, node)
+    w = node.get("weights") or (doc["meshes"][node["mesh"]].get("weights") if "mesh" in node else None)
+    return list(w) if w else [0.0] * count
+
+
 def evaluate(doc, buffers, animation, t):
+    """World matrices per node and morph weights per node at time t."""
     nodes = doc.get("nodes", [])
+    morph = [default_weights(doc, n) for n in nodes]
     local = []
     for n in nodes:
         local.append({"t": list(n.get("translation", [0, 0, 0])), "r": list(n.get("rotation", [0, 0, 0, 1])),
@@ -132,12 +148,18 @@ def evaluate(doc, buffers, animation, t):
         anim = doc["animations"][animation]
         for ch in anim["channels"]:
             target = ch["target"]
-            if "node" not in target or target["path"] == "weights":
+            if "node" not in target:
                 continue
             smp = anim["samplers"][ch["sampler"]]
             times = [v[0] for v in accessor(doc, buffers, smp["input"])]
             values = accessor(doc, buffers, smp["output"])
             path = target["path"]
+            if path == "weights":  # one scalar per target per element: regroup into one list per element
+                count = target_count(doc, nodes[target["node"]])
+                flat = [v[0] for v in values]
+                grouped = [flat[i:i + count] for i in range(0, len(flat), count)]
+                morph[target["node"]] = sample(times, grouped, smp.get("interpolation", "LINEAR"), t, False)
+                continue
             value = sample(times, values, smp.get("interpolation", "LINEAR"), t, path == "rotation")
             local[target["node"]][{"translation": "t", "rotation": "r", "scale": "s"}[path]] = value
             local[target["node"]]["animated"] = True
@@ -156,17 +178,36 @@ def evaluate(doc, buffers, animation, t):
 
     for i in range(len(nodes)):
         world_of(i)
-    return world
+    return world, morph
 
 
-def skinned_positions(doc, buffers, world, node, prim):
+def morphed_positions(doc, buffers, prim, weights):
+    pos = accessor(doc, buffers, prim["attributes"]["POSITION"])
+    for w, target in zip(weights, prim.get("targets", [])):
+        if w == 0 or "POSITION" not in target:
+            continue
+        delta = accessor(doc, buffers, target["POSITION"])
+        pos = [[p[k] + w * d[k] for k in range(3)] for p, d in zip(pos, delta)]
+    return pos
+
+
+def unskinned_positions(doc, buffers, world, morph, index, prim):
+    m = world[index]
+    out = []
+    for p in morphed_positions(doc, buffers, prim, morph[index]):
+        out.extend(m[r] * p[0] + m[4 + r] * p[1] + m[8 + r] * p[2] + m[12 + r] for r in range(3))
+    return out
+
+
+def skinned_positions(doc, buffers, world, morph, index, prim):
+    node = doc["nodes"][index]
     skin = doc["skins"][node["skin"]]
     joints = skin["joints"]
     ibm = accessor(doc, buffers, skin["inverseBindMatrices"]) if "inverseBindMatrices" in skin else \
         [[1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1]] * len(joints)
     palette = [mat_mul(world[j], ibm[i]) for i, j in enumerate(joints)]
     attrs = prim["attributes"]
-    pos = accessor(doc, buffers, attrs["POSITION"])
+    pos = morphed_positions(doc, buffers, prim, morph[index])
     sets = []
     for s in range(2):
         if "JOINTS_%d" % s in attrs:
@@ -219,25 +260,29 @@ def main():
     worst_matrix = worst_position = 0.0
     checked_positions = 0
     for frame, t in zip(got["frames"], times):
-        world = evaluate(doc, buffers, animation, t)
+        world, morph = evaluate(doc, buffers, animation, t)
         for i, m in enumerate(frame["nodes"]):
             if i not in in_scene:
                 assert m is None, "node %d is outside the scene but has a matrix" % i
                 continue
             worst_matrix = max(worst_matrix, max(abs(a - b) for a, b in zip(m, world[i])))
         expected_meshes = [(i, p) for i in sorted(in_scene) for p in range(
-            len(doc["meshes"][doc["nodes"][i]["mesh"]]["primitives"]) if "mesh" in doc["nodes"][i] and
-            "skin" in doc["nodes"][i] else 0)]
+            len(doc["meshes"][doc["nodes"][i]["mesh"]]["primitives"]) if "mesh" in doc["nodes"][i] else 0)]
         assert sorted((m["node"], m["primitive"]) for m in frame["meshes"]) == expected_meshes, \
-            "skinned primitives differ: %s" % [(m["node"], m["primitive"]) for m in frame["meshes"]]
+            "mesh primitives differ: %s" % [(m["node"], m["primitive"]) for m in frame["meshes"]]
         for m in frame["meshes"]:
             node = doc["nodes"][m["node"]]
-            ref = skinned_positions(doc, buffers, world, node, doc["meshes"][node["mesh"]]["primitives"][m["primitive"]])
+            prim = doc["meshes"][node["mesh"]]["primitives"][m["primitive"]]
+            assert m["skin"] == node.get("skin"), "node %d: skin %s" % (m["node"], m["skin"])
+            if "skin" in node:
+                ref = skinned_positions(doc, buffers, world, morph, m["node"], prim)
+            else:
+                ref = unskinned_positions(doc, buffers, world, morph, m["node"], prim)
             assert len(ref) == len(m["positions"]), "position count"
             worst_position = max([worst_position] + [abs(a - b) for a, b in zip(ref, m["positions"])])
             checked_positions += len(ref) // 3
     ok = worst_matrix <= tolerance and worst_position <= tolerance
-    print("%s: %d times, %d nodes, %d skinned positions; max diff: matrices %.3g, positions %.3g "
+    print("%s: %d times, %d nodes, %d mesh positions; max diff: matrices %.3g, positions %.3g "
           "(tolerance %.3g): %s" % (os.path.basename(model), len(times), len(doc.get("nodes", [])),
                                     checked_positions, worst_matrix, worst_position, tolerance,
                                     "ok" if ok else "FAIL"))

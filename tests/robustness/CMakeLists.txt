@@ -47,6 +47,6 @@ endforeach()
 # 200 nodes instancing one mesh of 1 000 000 (unbacked, so the 5 kB file is within the decode budget)
 # vertices: 2 x 10^8 vertices to write. pose refuses before writing, in little memory.
 add_test(NAME robustness_pose_instanced_mesh_over_the_output_limit
-         COMMAND run_bounded 200 2 "1 time x 200 skinned mesh instances = 200000000 vertices to write"
+         COMMAND run_bounded 200 2 "1 time x 200 mesh instances = 200000000 vertices to write"
                  ${GLSKIN_BIN} pose ${ROBUSTNESS_CASES}/instanced_mesh_200_nodes.gltf --output ${OUT}/instanced.json
                  --overwrite --quiet)

@@ -46,6 +46,8 @@ const Case kTable[] = {
     {"unbacked_positions_2pow24.gltf", "/accessors/0: decoding needs", nullptr},
     {"unbacked_inverse_binds_2pow24.gltf", "/accessors/5: decoding needs", nullptr},
     {"reused_unbacked_positions.gltf", "/accessors/0: decoding needs", nullptr},
+    // Loads (10^6 unbacked vertices are within the budget); `pose` refuses its 2·10^8 instanced vertices.
+    {"instanced_mesh_200_nodes.gltf", nullptr, "1000000 vertices had all-zero weights"},
     {"glb_3_bytes.glb", "truncated GLB header (3 of 20 bytes)", nullptr},
     {"glb_magic_only.glb", "truncated GLB header (4 of 20 bytes)", nullptr},
     {"empty.glb", "truncated GLB header (0 of 20 bytes)", nullptr},
