@@ -4,8 +4,9 @@ add_library(glskin_context STATIC
   context.cpp
   egl_context.cpp
   osmesa_context.cpp
+  sanitizer_support.cpp
 )
 target_link_libraries(glskin_context
   PUBLIC glskin_options
-  PRIVATE PkgConfig::EGL PkgConfig::OSMESA
+  PRIVATE PkgConfig::EGL PkgConfig::OSMESA ${CMAKE_DL_LIBS}
 )

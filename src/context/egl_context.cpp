@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "context/backends.hpp"
+#include "context/sanitizer_support.hpp"
 
 namespace glskin::context {
 namespace {
@@ -87,6 +88,7 @@ bool acquire_display(EGLDisplay display, std::string* error) {
       *error = "eglInitialize failed (" + last_error() + ")";
       return false;
     }
+    pin_loaded_libraries_for_leak_reports();  // the driver eglInitialize loaded (ASan builds only)
   }
   ++users;
   return true;

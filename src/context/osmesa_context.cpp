@@ -81,12 +81,3 @@ std::unique_ptr<Context> create_osmesa(std::string* error) {
 }
 
 }  // namespace glskin::context
-
-#if defined(__SANITIZE_ADDRESS__)
-// Mesa 22.3's OSMesa keeps about 200 bytes per context (its framebuffer wrapper, allocated by
-// OSMesaMakeCurrent) after OSMesaDestroyContext; measured here: 1, 10, 40 contexts leak 480, 2256,
-// 8352 bytes, all from libOSMesa. Nothing glskin can free, so sanitizer builds do not report it.
-extern "C" const char* __lsan_default_suppressions() {
-  return "leak:libOSMesa.so\n";
-}
-#endif

@@ -1,5 +1,7 @@
 #include "viewer/glfw_window.hpp"
 
+#include "context/sanitizer_support.hpp"
+
 #include <GLFW/glfw3.h>
 
 namespace glskin::viewer {
@@ -82,6 +84,7 @@ std::unique_ptr<GlfwWindow> create_window(int width, int height, const std::stri
     return nullptr;
   }
   glfwMakeContextCurrent(window);
+  context::pin_loaded_libraries_for_leak_reports();  // libGL and the GLX driver (ASan builds only)
   std::unique_ptr<GlfwWindow> result(new GlfwWindow(window));
   result->set_vsync(true);
   return result;
