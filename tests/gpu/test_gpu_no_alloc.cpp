@@ -1,35 +1,16 @@
 // The per-frame path allocates nothing after warm-up (DESIGN.md): palette upload, draw, overlay and
-// read-back, counted by replacing the global operator new in this test binary.
+// read-back, counted by replacing the global operator new in this test binary
+// (tests/support/count_allocations.hpp).
 #include <gtest/gtest.h>
 
-#include <atomic>
-#include <cstdlib>
-#include <new>
 #include <vector>
 
+#include "../support/count_allocations.hpp"
 #include "gpu/debug_lines.hpp"
 #include "gpu/renderer.hpp"
 #include "gpu_test_util.hpp"
 
-namespace {
-std::atomic<bool> counting{false};
-std::atomic<long> allocations{0};
-}  // namespace
-
-// GCC 12 flags malloc/free inside a replaced operator new/delete pair as mismatched; they match here.
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
-void* operator new(std::size_t size) {
-  if (counting.load(std::memory_order_relaxed)) allocations.fetch_add(1, std::memory_order_relaxed);
-  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
-  throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept {
-  std::free(p);
-}
-void operator delete(void* p, std::size_t) noexcept {
-  std::free(p);
-}
+using glskin_test::g_allocations;
 
 namespace glskin::gpu {
 namespace {
@@ -65,18 +46,15 @@ TEST(GpuNoAlloc, FramesAfterWarmUpAllocateNothing) {
   };
   for (int i = 0; i < 3; ++i) frame(i);  // warm-up: shaders, buffers, vectors
 
-  allocations = 0;
-  counting = true;
+  const size_t before = g_allocations;
   for (int i = 0; i < 5; ++i) frame(i);
-  counting = false;
-  EXPECT_EQ(allocations.load(), 0);
+  EXPECT_EQ(g_allocations - before, 0u);
   EXPECT_EQ(image.size(), static_cast<size_t>(80 * 60 * 4));
 
   // The counter works: a frame that grows the overlay must allocate.
-  counting = true;
+  const size_t before_growth = g_allocations;
   for (int i = 0; i < 64; ++i) lines.add_point({0, 0, 0}, {1, 0, 0});
-  counting = false;
-  EXPECT_GT(allocations.load(), 0);
+  EXPECT_GT(g_allocations - before_growth, 0u);
 }
 
 }  // namespace

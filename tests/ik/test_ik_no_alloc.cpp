@@ -3,36 +3,9 @@
 
 #include <gtest/gtest.h>
 
-#include <cstdlib>
-#include <new>
+#include "../support/count_allocations.hpp"
 
-namespace {
-size_t g_allocations = 0;
-void* counted(std::size_t size) {
-  ++g_allocations;
-  if (void* p = std::malloc(size ? size : 1)) return p;
-  throw std::bad_alloc();
-}
-}  // namespace
-
-void* operator new(std::size_t size) {
-  return counted(size);
-}
-void* operator new[](std::size_t size) {
-  return counted(size);
-}
-void operator delete(void* p) noexcept {
-  std::free(p);
-}
-void operator delete[](void* p) noexcept {
-  std::free(p);
-}
-void operator delete(void* p, std::size_t) noexcept {
-  std::free(p);
-}
-void operator delete[](void* p, std::size_t) noexcept {
-  std::free(p);
-}
+using glskin_test::g_allocations;
 
 namespace {
 
@@ -64,7 +37,7 @@ TEST(NoAlloc, SolvesAllocateNothingAfterTheFirst) {
     local = start;                                            // same size: copy-assignment reuses the storage
     const size_t before = g_allocations;
     const Result r = solve_chain(chain, local, glm::mat4(1.0f), t, s, o, ws);
-    EXPECT_EQ(g_allocations, before) << solver_name(s);
+    EXPECT_EQ(g_allocations.load(), before) << solver_name(s);
     EXPECT_GT(r.iterations, 0);
   }
 }
@@ -85,7 +58,7 @@ TEST(NoAlloc, TwoBoneAllocatesNothing) {
   local = start;
   const size_t before = g_allocations;
   const Result r = solve_chain(chain, local, glm::mat4(1.0f), t, Solver::TwoBone, Options{}, ws);
-  EXPECT_EQ(g_allocations, before);
+  EXPECT_EQ(g_allocations.load(), before);
   EXPECT_TRUE(r.reached);
 }
 
