@@ -114,10 +114,9 @@ int main(int argc, char** argv) {
       if (rgba[p] != 0x30 || rgba[p + 1] != 0x34 || rgba[p + 2] != 0x3c) ++lit;
     std::printf(
         "crowd_render %s %dx%d instances %d frames %d eval_ms %.2f upload_ms %.2f draw_ms %.2f "
-        "(draw calls per primitive: %d, one per instance until instanced draws are in the GL table) "
-        "covered_pixels %zu\n",
+        "(one instanced draw per primitive, read-back included) covered_pixels %zu\n",
         argv[5], ro.width, ro.height, crowd.instances(), render_frames, 1000 * eval_s / render_frames,
-        1000 * upload_s / render_frames, 1000 * draw_s / render_frames, crowd.instances(), lit);
+        1000 * upload_s / render_frames, 1000 * draw_s / render_frames, lit);
   }
   struct rusage usage {};
   getrusage(RUSAGE_SELF, &usage);
