@@ -1,6 +1,7 @@
 #include "app/camera_option.hpp"
 
 #include "app/cli.hpp"
+#include "scene/hierarchy.hpp"
 #include "skin/bounds.hpp"
 
 #include <algorithm>
@@ -26,22 +27,6 @@ bool bounds_of(const scene::Asset& asset, int scene, int animation, PoseSource& 
   return any;
 }
 
-// Depth first from the scene's roots, children in file order; the node list is acyclic (the loader
-// rejects cycles and second parents) but an explicit stack keeps a 100 000-deep chain off the C stack.
-int first_node_with_camera(const scene::Asset& asset, int scene, int camera) {
-  if (scene < 0 || scene >= static_cast<int>(asset.scenes.size())) return -1;
-  const std::vector<int>& roots = asset.scenes[static_cast<size_t>(scene)].roots;
-  std::vector<int> stack(roots.rbegin(), roots.rend());
-  while (!stack.empty()) {
-    const int n = stack.back();
-    stack.pop_back();
-    const scene::Node& node = asset.nodes[static_cast<size_t>(n)];
-    if (node.camera == camera) return n;
-    stack.insert(stack.end(), node.children.rbegin(), node.children.rend());
-  }
-  return -1;
-}
-
 }  // namespace
 
 bool is_file_camera(const std::string& text) {
@@ -58,7 +43,7 @@ std::string find_file_camera(const std::string& text, const scene::Asset& asset,
                        : std::to_string(count) + " camera" + (count == 1 ? "" : "s") + " (0.." +
                              std::to_string(count - 1) + ")");
   out.camera = static_cast<int>(index);
-  out.node = first_node_with_camera(asset, scene, out.camera);
+  out.node = scene::camera_node(asset, scene, out.camera);
   if (out.node < 0)
     return "--camera " + text + ": no node of scene " + std::to_string(scene) + " uses camera " + text;
   const scene::Camera& lens = asset.cameras[static_cast<size_t>(index)];

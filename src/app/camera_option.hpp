@@ -30,8 +30,8 @@ struct FileCamera {
 // True when `text` asks for a file camera (a non-negative integer).
 bool is_file_camera(const std::string& text);
 
-// Finds camera `text` of the file and the first node of `scene` (depth first from its roots, in file
-// order) that uses it. Returns "" or the reason: no such camera, or no node of the scene shows it.
+// Finds camera `text` of the file and the first node of `scene` (scene::camera_node: roots first, then
+// breadth first) that uses it. Returns "" or the reason: no such camera, or no node of the scene shows it.
 std::string find_file_camera(const std::string& text, const scene::Asset& asset, int scene, FileCamera& out);
 
 // The view of `file` at this pose (its node's world matrix).

@@ -22,6 +22,7 @@ const CommandSpec kSpec = {
         {"joint", "NAME|NODE", "pick this joint at the start (its axes and TRS are shown)"},
         {"size", "WxH", "window size in pixels (default 1280x800)"},
         {"background", "RRGGBB", "background colour, sRGB hex (default 30343c, as render)"},
+        {"camera", "N", "start looking through the file's camera N (C cycles; a drag returns to orbit)"},
         {"skinning", "lbs|dqs",
          "start with linear blend or dual quaternion skinning (default lbs; D switches)"},
         {"demo", "NAME", "show a lecture demo instead of a model (see glskin demo --list)"},
@@ -67,6 +68,11 @@ int run_view(const Args& args) {
     return fail_usage("view", "--then-size " + *s + ": expected WxH, e.g. 333x207");
   if (auto c = opt.value("background"); c && !parse_rgb_hex(*c, options.background))
     return fail_usage("view", "--background " + *c + ": expected a hex colour RRGGBB");
+  if (auto c = opt.value("camera")) {
+    if (c->empty() || c->size() > 6 || c->find_first_not_of("0123456789") != std::string::npos)
+      return fail_usage("view", "--camera " + *c + ": expected a camera index 0, 1, ...");
+    options.camera = std::stoi(*c);
+  }
   if (auto k = opt.value("skinning"); k && !gpu::parse_skinning(*k, options.skinning))
     return fail_usage("view", "--skinning " + *k + ": expected lbs or dqs");
   if (auto t = opt.value("time")) {

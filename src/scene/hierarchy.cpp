@@ -19,8 +19,8 @@ std::string compute_hierarchy(Asset& asset) {
       if (child == n) return where + ": node " + std::to_string(n) + " is its own child";
       Node& node = asset.nodes[child];
       if (node.parent != -1)
-        return where + ": node " + std::to_string(child) + " has two parents (" + std::to_string(node.parent) +
-               " and " + std::to_string(n) + ")";
+        return where + ": node " + std::to_string(child) + " has two parents (" +
+               std::to_string(node.parent) + " and " + std::to_string(n) + ")";
       node.parent = n;
     }
   }
@@ -58,6 +58,12 @@ std::vector<int> scene_nodes(const Asset& asset, int scene) {
         order.push_back(child);
       }
   return order;
+}
+
+int camera_node(const Asset& asset, int scene, int camera) {
+  for (int n : scene_nodes(asset, scene))
+    if (asset.nodes[static_cast<size_t>(n)].camera == camera) return n;
+  return -1;
 }
 
 }  // namespace glskin::scene

@@ -17,4 +17,8 @@ std::string compute_hierarchy(Asset& asset);
 // The nodes reachable from scene `scene`'s roots, parents before children. Empty for scene < 0.
 std::vector<int> scene_nodes(const Asset& asset, int scene);
 
+// The first node of scene_nodes(asset, scene) whose `camera` is `camera` (the one that places that
+// glTF camera when several nodes use it), or -1 when no node of the scene does.
+int camera_node(const Asset& asset, int scene, int camera);
+
 }  // namespace glskin::scene

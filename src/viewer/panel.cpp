@@ -1,6 +1,7 @@
 #include "viewer/panel.hpp"
 
 #include "anim/ik/ik.hpp"
+#include "scene/hierarchy.hpp"
 
 #include <imgui.h>
 #include <imgui_stdlib.h>
@@ -184,7 +185,7 @@ void ik_section(ViewState& state, const Model& model, Actions& actions) {
   }
 }
 
-void display_section(ViewState& state) {
+void display_section(ViewState& state, const Model& model) {
   ImGui::Checkbox("skeleton", &state.show_skeleton);
   ImGui::SameLine();
   ImGui::Checkbox("axes", &state.show_axes);
@@ -198,6 +199,24 @@ void display_section(ViewState& state) {
   ImGui::SetNextItemWidth(-1.0f);
   ImGui::Combo("##skinning", &method, "skinning: linear blend (GPU)\0skinning: dual quaternion (GPU)\0");
   state.skinning = method == 1 ? gpu::Skinning::Dqs : gpu::Skinning::Lbs;
+  if (model.asset && !model.asset->cameras.empty()) {  // look through one of the file's cameras
+    const auto& cameras = model.asset->cameras;
+    auto label = [&](int c) {
+      return c < 0 ? std::string("view: orbit camera")
+                   : "view: camera " + std::to_string(c) +
+                         (cameras[c].name.empty() ? "" : " '" + cameras[c].name + "'");
+    };
+    ImGui::SetNextItemWidth(-1.0f);
+    if (ImGui::BeginCombo("##view_camera", label(state.file_camera).c_str())) {
+      for (int c = -1; c < static_cast<int>(cameras.size()); ++c) {
+        const bool placed = c < 0 || scene::camera_node(*model.asset, model.scene, c) >= 0;
+        if (!placed) ImGui::BeginDisabled();
+        if (ImGui::Selectable(label(c).c_str(), state.file_camera == c)) state.file_camera = c;
+        if (!placed) ImGui::EndDisabled();
+      }
+      ImGui::EndCombo();
+    }
+  }
 }
 
 void joint_section(ViewState& state, const Model& model, const anim::Pose& pose) {
@@ -281,7 +300,7 @@ void draw_panel(ViewState& state, const Model& model, Playback& playback, const 
       animation_section(state, model, playback, actions);
     if (ImGui::CollapsingHeader("IK", state.ik.enabled ? ImGuiTreeNodeFlags_DefaultOpen : 0))
       ik_section(state, model, actions);
-    if (ImGui::CollapsingHeader("Display", ImGuiTreeNodeFlags_DefaultOpen)) display_section(state);
+    if (ImGui::CollapsingHeader("Display", ImGuiTreeNodeFlags_DefaultOpen)) display_section(state, model);
     if (ImGui::CollapsingHeader("Joint", ImGuiTreeNodeFlags_DefaultOpen)) joint_section(state, model, pose);
   }
   if (ImGui::CollapsingHeader("Stats", ImGuiTreeNodeFlags_DefaultOpen))
@@ -313,6 +332,7 @@ void draw_help(ViewState& state) {
       {"K / X", "skeleton / joint axes"},
       {"W / N", "wireframe / normals"},
       {"D", "dual quaternion / linear blend skinning"},
+      {"C", "look through the file's cameras (a drag: orbit again)"},
       {"P", "screenshot (glskin_view_NNNN.png)"},
       {"V", "vsync on / off"},
       {"Tab", "panel on / off"},

@@ -28,7 +28,8 @@ struct ViewState {
   bool show_normals = false;
   float normal_length = 0.05f;                  // fraction of the model's bounding radius
   gpu::Skinning skinning = gpu::Skinning::Lbs;  // D or the panel switches LBS / DQS
-  int selected_joint = -1;                      // index into Model::joint_nodes
+  int file_camera = -1;     // the model's glTF camera the view looks through (C, the panel), -1 = orbit
+  int selected_joint = -1;  // index into Model::joint_nodes
   bool vsync = true;
   // Blend mode: every clip at once, weighted (viewer::BlendMixer); one weight per clip of the file.
   bool blend = false;

@@ -7,6 +7,7 @@
 #include "gpu/gl_api.hpp"
 #include "gpu/renderer.hpp"
 #include "image/png_io.hpp"
+#include "scene/hierarchy.hpp"
 #include "skin/bounds.hpp"
 #include "viewer/blend_mixer.hpp"
 #include "viewer/demo_view.hpp"
@@ -75,6 +76,10 @@ class App {
   bool load(const std::string& path, const std::string& animation_text);
   void select_animation(int index);
   void frame_all();
+  // The camera the view is drawn with: the file's camera state_.file_camera seen from its node at the
+  // current pose, or the orbit camera.
+  gpu::Camera view_camera();
+  void next_file_camera();  // C: orbit, then each file camera placed in the scene, then orbit again
   void handle_keys();
   void press_scripted_keys();
   void handle_mouse();
@@ -106,6 +111,7 @@ class App {
   bool ik_dragging_ = false;  // a ctrl + left drag moves the IK target
   OrbitCamera camera_;
   bool camera_touched_ = false;  // false: the camera re-frames when the window's aspect changes
+  int file_camera_cached_ = -1, file_camera_node_ = -1;  // view_camera's node of state_.file_camera
   float model_radius_ = 1.0f;
   ViewState state_;
   Actions actions_;
@@ -238,6 +244,7 @@ bool App::load(const std::string& path, const std::string& animation_text) {
   state_.error.clear();
   state_.path_field = path;
   state_.selected_joint = -1;
+  state_.file_camera = -1;
   state_.ik = ViewState::Ik{};
   ik_ready_ = false;
   glfwSetWindowTitle(window_->handle(),
@@ -311,8 +318,32 @@ void App::drag_ik_target(double x, double y) {
   const float px = static_cast<float>(x) * width_ / std::max(ww, 1),
               py = static_cast<float>(y) * height_ / std::max(wh, 1);
   const glm::vec2 ndc(2.0f * px / std::max(view_width_, 1) - 1.0f, 1.0f - 2.0f * py / std::max(height_, 1));
-  state_.ik.target = drag_in_view_plane(
-      camera_.camera(), static_cast<float>(view_width_) / std::max(height_, 1), ndc, state_.ik.target);
+  state_.ik.target = drag_in_view_plane(view_camera(), static_cast<float>(view_width_) / std::max(height_, 1),
+                                        ndc, state_.ik.target);
+}
+
+gpu::Camera App::view_camera() {
+  if (state_.file_camera < 0 || !model_.asset || !pose_) return camera_.camera();
+  if (file_camera_cached_ != state_.file_camera) {  // the node search allocates: once per choice
+    file_camera_cached_ = state_.file_camera;
+    file_camera_node_ = scene::camera_node(*model_.asset, model_.scene, state_.file_camera);
+  }
+  if (file_camera_node_ < 0 || static_cast<size_t>(file_camera_node_) >= pose_->world.size() ||
+      static_cast<size_t>(state_.file_camera) >= model_.asset->cameras.size())
+    return camera_.camera();
+  return gpu::camera_from_gltf(model_.asset->cameras[static_cast<size_t>(state_.file_camera)],
+                               pose_->world[static_cast<size_t>(file_camera_node_)]);
+}
+
+void App::next_file_camera() {
+  // Orbit → camera 0 → 1 → ... → orbit, skipping cameras no node of the scene places.
+  const int count = model_.asset ? static_cast<int>(model_.asset->cameras.size()) : 0;
+  for (int c = state_.file_camera + 1; c < count; ++c)
+    if (scene::camera_node(*model_.asset, model_.scene, c) >= 0) {
+      state_.file_camera = c;
+      return;
+    }
+  state_.file_camera = -1;
 }
 
 void App::frame_all() {
@@ -384,6 +415,9 @@ void App::handle_keys() {
       case GLFW_KEY_N:
         state_.show_normals = !state_.show_normals;
         break;
+      case GLFW_KEY_C:
+        next_file_camera();
+        break;
       case GLFW_KEY_D:
         state_.skinning = state_.skinning == gpu::Skinning::Dqs ? gpu::Skinning::Lbs : gpu::Skinning::Dqs;
         break;
@@ -431,6 +465,7 @@ void App::handle_mouse() {
   double x = 0, y = 0;
   glfwGetCursorPos(w, &x, &y);
   if (scroll_ != 0.0 && !ui_mouse) {
+    state_.file_camera = -1;  // moving the view: back to the orbit camera
     camera_.zoom(std::pow(kZoomPerWheelStep, static_cast<float>(scroll_)));
     camera_touched_ = true;
   }
@@ -458,9 +493,9 @@ void App::handle_mouse() {
       glfwGetWindowSize(w, &ww, &wh);
       const float sx = static_cast<float>(width_) / std::max(ww, 1),
                   sy = static_cast<float>(height_) / std::max(wh, 1);
+      const gpu::Camera camera = view_camera();
       const glm::mat4 vp =
-          camera_.camera().projection(static_cast<float>(view_width_) / std::max(height_, 1)) *
-          camera_.camera().view();
+          camera.projection(static_cast<float>(view_width_) / std::max(height_, 1)) * camera.view();
       state_.selected_joint = pick_joint(model_, *pose_, vp, view_width_, height_, static_cast<float>(x) * sx,
                                          static_cast<float>(y) * sy, kPickPixels);
     }
@@ -484,6 +519,7 @@ void App::handle_mouse() {
   const bool pan = drag_button_ != GLFW_MOUSE_BUTTON_LEFT ||
                    glfwGetKey(w, GLFW_KEY_LEFT_SHIFT) == GLFW_PRESS ||
                    glfwGetKey(w, GLFW_KEY_RIGHT_SHIFT) == GLFW_PRESS;
+  state_.file_camera = -1;  // moving the view: back to the orbit camera
   if (pan)
     camera_.pan(static_cast<float>(-dx / std::max(wh, 1)), static_cast<float>(dy / std::max(wh, 1)));
   else
@@ -537,12 +573,12 @@ void App::draw_frame() {
     // Wireframe is a raster state around the mesh draw; Renderer clears with glClear, which
     // polygon mode does not touch.
     if (state_.wireframe) gl_.PolygonMode(GL_FRONT_AND_BACK, GL_LINE);
-    std::string error =
-        renderer_->draw(*model_.asset, model_.scene, *pose_, camera_.camera(), render_options);
+    std::string error = renderer_->draw(*model_.asset, model_.scene, *pose_, view_camera(), render_options);
     if (state_.wireframe) gl_.PolygonMode(GL_FRONT_AND_BACK, GL_FILL);
     if (!error.empty()) state_.error = error;
 
-    const glm::mat4 vp = camera_.camera().projection(aspect) * camera_.camera().view();
+    const gpu::Camera camera = view_camera();
+    const glm::mat4 vp = camera.projection(aspect) * camera.view();
     if (state_.show_normals) {
       normal_lines_->clear();
       normals_.add(*model_.asset, model_.scene, *pose_, state_.skinning, state_.normal_length * model_radius_,
@@ -609,6 +645,16 @@ int App::run() {
       state_.error.find("--animation") != std::string::npos) {
     // A bad --animation is bad usage, not a bad file.
     return 2;
+  }
+  if (options_.camera >= 0 && model_.asset) {
+    const int count = static_cast<int>(model_.asset->cameras.size());
+    if (options_.camera >= count || scene::camera_node(*model_.asset, model_.scene, options_.camera) < 0) {
+      std::fprintf(stderr, "glskin view: --camera %d: %s\n", options_.camera,
+                   options_.camera >= count ? ("the file has " + std::to_string(count) + " cameras").c_str()
+                                            : "no node of the scene uses it");
+      return 2;
+    }
+    state_.file_camera = options_.camera;
   }
   if (!options_.joint.empty() && model_.asset) {
     for (size_t i = 0; i < model_.joint_nodes.size(); ++i)

@@ -18,6 +18,7 @@ struct ViewerOptions {
   int width = 1280, height = 800;
   uint32_t background = 0x30343c;
   gpu::Skinning skinning = gpu::Skinning::Lbs;  // at the start (D and the panel switch it)
+  int camera = -1;  // >= 0: start looking through the file's camera N (C and the panel switch it)
   // Scripting, for tests and batch pictures:
   std::optional<float> time;  // paused at this time (seconds), as `glskin render --time`
   int exit_after_frames = 0;  // > 0: render this many frames, then exit 0

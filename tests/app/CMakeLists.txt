@@ -207,3 +207,4 @@ add_failure_cases(
   "camera_on_no_node|--camera 3: no node of scene 0 uses camera 3|render^${CMAKE_CURRENT_SOURCE_DIR}/data/camera_quad.gltf^--camera^3"
   "camera_in_a_file_without_cameras|--camera 0: the file has no cameras|render^${TENTACLE}^--camera^0")
 add_failure_cases("view_skinning_unknown|--skinning cpu|view^${TENTACLE}^--skinning^cpu")
+add_failure_cases("view_camera_not_a_number|--camera front|view^${TENTACLE}^--camera^front")

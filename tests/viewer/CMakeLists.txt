@@ -54,6 +54,13 @@ viewer_test(ik_dls_matches_render scripted ${GLSKIN_BIN} ${VIEWER_OUT} ik_dls ${
 viewer_test(skinning_dqs_matches_render scripted ${GLSKIN_BIN} ${VIEWER_OUT} dqs ${TENTACLE} 256x256 0.7
             --skinning dqs -- --skinning dqs)
 viewer_test(key_d_switches_to_dqs keys ${GLSKIN_BIN} ${VIEWER_OUT} ${TENTACLE} 256x256 0.7 D 0.7 --skinning dqs)
+# The file's cameras (tests/app/data/camera_quad.gltf; its clip moves camera 0): --camera N from the start, and C
+# cycling orbit -> 0 -> 1 -> 2 -> orbit (camera 3 is on no node, so it is skipped).
+set(CAMERA_QUAD ${CMAKE_SOURCE_DIR}/tests/app/data/camera_quad.gltf)
+viewer_test(file_camera_matches_render scripted ${GLSKIN_BIN} ${VIEWER_OUT} file_camera ${CAMERA_QUAD} 256x256 0.5
+            --camera 0 -- --camera 0)
+viewer_test(key_c_second_camera keys ${GLSKIN_BIN} ${VIEWER_OUT} ${CAMERA_QUAD} 256x256 0.5 CC 0.5 --camera 1)
+viewer_test(key_c_back_to_orbit keys ${GLSKIN_BIN} ${VIEWER_OUT} ${CAMERA_QUAD} 256x256 0.5 CCCC 0.5)
 viewer_test(key_w_wireframe wireframe ${GLSKIN_BIN} ${VIEWER_OUT} ${TENTACLE} 256x256 0.7)
 viewer_test(key_p_screenshots_never_overwrite screenshot_key ${GLSKIN_BIN} ${VIEWER_OUT} ${TENTACLE})
 viewer_test(opens_without_a_model empty ${GLSKIN_BIN} ${VIEWER_OUT})
