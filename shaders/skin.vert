@@ -27,10 +27,13 @@ uniform int u_skinning;
 // joints than a uniform block's 16 KB minimum (256 matrices).
 uniform samplerBuffer u_palette;
 // Morph targets (glTF 2.0, 3.7.2.2), applied before skinning: p += sum_t w_t * dp_t. Two RGBA32F texels
-// per target and vertex, (position delta, normal delta), at (t * vertex_count + vertex) * 2.
+// per target and vertex, (position delta, normal delta), at (t * vertex_count + vertex) * 2. At most
+// kMaxMorphTargets of them per draw: slot k applies target u_morph_index[k] with weight u_morph_weights[k]
+// (src/gpu/morph_selection.hpp picks them).
 const int kMaxMorphTargets = 32;
-uniform int u_morph_targets;  // 0 = none
+uniform int u_morph_targets;  // slots in use, 0 = none
 uniform int u_morph_vertex_count;
+uniform int u_morph_index[kMaxMorphTargets];
 uniform float u_morph_weights[kMaxMorphTargets];
 uniform samplerBuffer u_morph;
 
@@ -105,7 +108,7 @@ void main() {
   vec3 position = a_position;
   vec3 normal = a_normal;
   for (int t = 0; t < u_morph_targets; ++t) {
-    int texel = (t * u_morph_vertex_count + gl_VertexID) * 2;  // gl_VertexID: the index, when indexed
+    int texel = (u_morph_index[t] * u_morph_vertex_count + gl_VertexID) * 2;  // gl_VertexID: the index, when indexed
     position += u_morph_weights[t] * texelFetch(u_morph, texel).xyz;
     normal += u_morph_weights[t] * texelFetch(u_morph, texel + 1).xyz;
   }

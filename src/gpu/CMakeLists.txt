@@ -36,6 +36,7 @@ add_library(glskin_gpu STATIC
   renderer.cpp
   debug_lines.cpp
   skin_capture.cpp
+  morph_selection.cpp
   ${glskin_shader_sources}
 )
 target_link_libraries(glskin_gpu PUBLIC glskin_scene)

@@ -60,6 +60,7 @@ GLSKIN_GL(void, BindAttribLocation, (GLuint program, GLuint index, const GLchar*
 GLSKIN_GL(void, Uniform1i, (GLint location, GLint v0))
 GLSKIN_GL(void, Uniform1f, (GLint location, GLfloat v0))
 GLSKIN_GL(void, Uniform1fv, (GLint location, GLsizei count, const GLfloat* value))
+GLSKIN_GL(void, Uniform1iv, (GLint location, GLsizei count, const GLint* value))
 GLSKIN_GL(void, Uniform3fv, (GLint location, GLsizei count, const GLfloat* value))
 GLSKIN_GL(void, Uniform4fv, (GLint location, GLsizei count, const GLfloat* value))
 GLSKIN_GL(void, UniformMatrix3fv, (GLint location, GLsizei count, GLboolean transpose, const GLfloat* value))

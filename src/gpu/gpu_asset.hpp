@@ -4,6 +4,7 @@
 // into storage sized at upload) and draws. The scene::Asset itself never points at these.
 #pragma once
 
+#include "gpu/morph_selection.hpp"
 #include "gpu/gl_api.hpp"
 #include "scene/asset.hpp"
 
@@ -25,8 +26,6 @@ enum AttributeLocation : GLuint {
   kWeights1Location = 6,
 };
 
-// skin.vert's uniform array of morph weights: targets beyond it are not applied.
-constexpr int kMaxMorphTargets = 32;
 
 struct GpuPrimitive {
   GLuint vao = 0;

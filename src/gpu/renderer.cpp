@@ -53,6 +53,7 @@ std::string Renderer::build() {
   loc_.morph_targets = gl_.GetUniformLocation(program_, "u_morph_targets");
   loc_.morph_vertex_count = gl_.GetUniformLocation(program_, "u_morph_vertex_count");
   loc_.morph_weights = gl_.GetUniformLocation(program_, "u_morph_weights");
+  loc_.morph_index = gl_.GetUniformLocation(program_, "u_morph_index");
   loc_.morph = gl_.GetUniformLocation(program_, "u_morph");
   gl_.UseProgram(program_);
   gl_.Uniform1i(loc_.base_color_texture, kBaseColorUnit);
@@ -212,13 +213,16 @@ void Renderer::draw_node(const scene::Asset& asset, int node_index, const anim::
     const std::vector<float>* weights = node_index < static_cast<int>(pose.morph_weights.size())
                                             ? &pose.morph_weights[static_cast<size_t>(node_index)]
                                             : nullptr;
-    int targets =
+    const int available =
         weights != nullptr ? std::min(static_cast<int>(weights->size()), primitive.morph_targets) : 0;
-    targets = std::min(targets, kMaxMorphTargets);
+    MorphSelection morph;
+    select_morph_targets(available > 0 ? weights->data() : nullptr, available, morph);
+    const int targets = morph.count;
     gl_.Uniform1i(loc_.morph_targets, targets);
     if (targets > 0) {
       gl_.Uniform1i(loc_.morph_vertex_count, primitive.morph_vertex_count);
-      gl_.Uniform1fv(loc_.morph_weights, targets, weights->data());
+      gl_.Uniform1iv(loc_.morph_index, targets, morph.index);
+      gl_.Uniform1fv(loc_.morph_weights, targets, morph.weight);
     }
     gl_.ActiveTexture(GL_TEXTURE0 + kMorphUnit);
     gl_.BindTexture(GL_TEXTURE_BUFFER, targets > 0 ? primitive.morph_texture : 0);

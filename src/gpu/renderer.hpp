@@ -85,7 +85,7 @@ class Renderer {
           palette = -1, skinning = -1, palette_base = -1, instance_stride = -1;
     GLint base_color_factor = -1, base_color_texture = -1, light_direction = -1, light_color = -1;
     GLint ambient_color = -1, alpha_mode = -1, alpha_cutoff = -1;
-    GLint morph_targets = -1, morph_vertex_count = -1, morph_weights = -1, morph = -1;
+    GLint morph_targets = -1, morph_vertex_count = -1, morph_weights = -1, morph_index = -1, morph = -1;
   } loc_;
 };
 

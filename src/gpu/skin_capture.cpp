@@ -75,12 +75,15 @@ std::string capture_skinned_positions(const GlApi& gl, const scene::Primitive& p
   gl.Uniform1i(gl.GetUniformLocation(program, "u_skinning"), method == Skinning::Dqs ? 1 : 0);
   gl.ActiveTexture(GL_TEXTURE0);
   gl.BindTexture(GL_TEXTURE_BUFFER, gpu_palette.texture);
-  const int targets = std::min(
-      {static_cast<int>(morph_weights.size()), gpu.morph_targets, static_cast<int>(kMaxMorphTargets)});
+  MorphSelection morph;
+  select_morph_targets(morph_weights.data(),
+                       std::min(static_cast<int>(morph_weights.size()), gpu.morph_targets), morph);
+  const int targets = morph.count;
   gl.Uniform1i(gl.GetUniformLocation(program, "u_morph_targets"), targets);
   if (targets > 0) {
     gl.Uniform1i(gl.GetUniformLocation(program, "u_morph_vertex_count"), gpu.morph_vertex_count);
-    gl.Uniform1fv(gl.GetUniformLocation(program, "u_morph_weights"), targets, morph_weights.data());
+    gl.Uniform1iv(gl.GetUniformLocation(program, "u_morph_index"), targets, morph.index);
+    gl.Uniform1fv(gl.GetUniformLocation(program, "u_morph_weights"), targets, morph.weight);
     gl.Uniform1i(gl.GetUniformLocation(program, "u_morph"), 1);
     gl.ActiveTexture(GL_TEXTURE1);
     gl.BindTexture(GL_TEXTURE_BUFFER, gpu.morph_texture);

@@ -15,7 +15,7 @@ namespace glskin::gpu {
 
 // One output per vertex of `primitive` (indices ignored), in vertex order: palette-blended
 // (sum of w_i * palette[j_i] over JOINTS_0, and JOINTS_1 when present) * morphed position
-// (position + sum_t morph_weights[t] * target_t, the first kMaxMorphTargets targets), or `model` * position
+// (position + sum_t morph_weights[t] * target_t over the targets select_morph_targets picks), or `model` * position
 // when the primitive has no joints. `normals`, when given, receives the transformed (unnormalized) normals; a
 // primitive without normals gets zero normals here (flat normals need unshared vertices). Needs a current
 // context; returns "" or the reason. `method` Dqs runs skin.vert's dual quaternion path (normals then

@@ -13,6 +13,10 @@ add_executable(test_gpu_camera test_gpu_camera.cpp)
 target_link_libraries(test_gpu_camera PRIVATE glskin_gpu GTest::gtest_main)
 gtest_discover_tests(test_gpu_camera DISCOVERY_TIMEOUT 60)
 
+add_executable(test_gpu_morph_selection test_gpu_morph_selection.cpp)
+target_link_libraries(test_gpu_morph_selection PRIVATE glskin_gpu GTest::gtest_main)
+gtest_discover_tests(test_gpu_morph_selection DISCOVERY_TIMEOUT 60)
+
 add_executable(test_gpu_render test_gpu_render.cpp)
 target_link_libraries(test_gpu_render PRIVATE glskin_gpu glskin_context GTest::gtest_main PkgConfig::STB)
 target_compile_definitions(test_gpu_render PRIVATE GLSKIN_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}")

@@ -172,6 +172,29 @@ TEST_F(GpuSkinCapture, MorphTargetsApplyBeforeSkinning) {
                glm::vec3(blended(joints, p.joints0[3], p.weights0[3]) * glm::vec4(p.positions[3], 1)), 3);
 }
 
+TEST_F(GpuSkinCapture, BeyondThirtyTwoTargetsTheActiveOnesAreApplied) {
+  // 40 targets, only 33 and 39 weighted: both lie past the shader's 32 slots and must still apply,
+  // as the CPU reference applies them.
+  scene::Primitive p = four_influence_primitive();
+  p.targets.resize(40);
+  for (size_t t = 0; t < p.targets.size(); ++t)
+    for (size_t v = 0; v < p.positions.size(); ++v)
+      p.targets[t].positions.emplace_back(0.01f * static_cast<float>(t), 0.1f * static_cast<float>(v), -1.0f);
+  std::vector<float> weights(40, 0.0f);
+  weights[33] = 0.5f;
+  weights[39] = -0.25f;
+  const std::vector<glm::mat4> joints = palette();
+  std::vector<glm::vec3> positions;
+  ASSERT_EQ(capture_skinned_positions(gl(), p, joints, positions, nullptr, glm::mat4(1.0f), weights), "");
+  ASSERT_EQ(positions.size(), p.positions.size());
+  for (size_t v = 0; v < p.positions.size(); ++v) {
+    const glm::vec3 morphed =
+        p.positions[v] + weights[33] * p.targets[33].positions[v] + weights[39] * p.targets[39].positions[v];
+    expect_close(positions[v],
+                 glm::vec3(blended(joints, p.joints0[v], p.weights0[v]) * glm::vec4(morphed, 1.0f)), v);
+  }
+}
+
 TEST_F(GpuSkinCapture, MismatchedAttributesAreAnError) {
   scene::Primitive p = four_influence_primitive();
   p.weights0.pop_back();
