@@ -4,8 +4,8 @@
 // into storage sized at upload) and draws. The scene::Asset itself never points at these.
 #pragma once
 
-#include "gpu/morph_selection.hpp"
 #include "gpu/gl_api.hpp"
+#include "gpu/morph_selection.hpp"
 #include "scene/asset.hpp"
 
 #include <glm/glm.hpp>
@@ -25,7 +25,6 @@ enum AttributeLocation : GLuint {
   kJoints1Location = 5,
   kWeights1Location = 6,
 };
-
 
 struct GpuPrimitive {
   GLuint vao = 0;

@@ -15,10 +15,10 @@ namespace glskin::gpu {
 
 // One output per vertex of `primitive` (indices ignored), in vertex order: palette-blended
 // (sum of w_i * palette[j_i] over JOINTS_0, and JOINTS_1 when present) * morphed position
-// (position + sum_t morph_weights[t] * target_t over the targets select_morph_targets picks), or `model` * position
-// when the primitive has no joints. `normals`, when given, receives the transformed (unnormalized) normals; a
-// primitive without normals gets zero normals here (flat normals need unshared vertices). Needs a current
-// context; returns "" or the reason. `method` Dqs runs skin.vert's dual quaternion path (normals then
+// (position + sum_t morph_weights[t] * target_t over the targets select_morph_targets picks), or `model` *
+// position when the primitive has no joints. `normals`, when given, receives the transformed (unnormalized)
+// normals; a primitive without normals gets zero normals here (flat normals need unshared vertices). Needs a
+// current context; returns "" or the reason. `method` Dqs runs skin.vert's dual quaternion path (normals then
 // come out rotated, unit length when the input normal is). Builds and frees its own GL objects: a test tool,
 // not a per-frame path.
 std::string capture_skinned_positions(const GlApi& gl, const scene::Primitive& primitive,
