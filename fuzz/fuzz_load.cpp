@@ -5,11 +5,13 @@
 #include "gltf/load.hpp"
 #include "skin/lbs.hpp"
 
+#include <algorithm>
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <limits>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace {
@@ -32,11 +34,18 @@ void check_error(const std::string& error, const std::string& name) {
   }
 }
 
+// Each (mesh, skin) pair once, with its first node's morph weights: many nodes may instance one mesh
+// (a 5 kB file can place a million-vertex mesh 200 times), and skinning each instance would only
+// repeat the same code on the same data, past libFuzzer's timeout.
 void skin_all(const scene::Asset& asset, const anim::Pose& pose, std::vector<glm::vec3>& positions,
               std::vector<glm::vec3>& normals) {
+  std::vector<std::pair<int, int>> done;
   for (size_t n = 0; n < asset.nodes.size(); ++n) {
     const scene::Node& node = asset.nodes[n];
     if (node.mesh < 0) continue;
+    const std::pair<int, int> key(node.mesh, node.skin);
+    if (std::find(done.begin(), done.end(), key) != done.end()) continue;
+    done.push_back(key);
     // The loader promises valid indices; indexing unchecked lets ASan catch a broken promise.
     const scene::Mesh& mesh = asset.meshes[size_t(node.mesh)];
     static const std::vector<glm::mat4> kNoPalette;

@@ -21,9 +21,6 @@
 namespace glskin::app {
 namespace {
 
-// Vertices one `pose` run may write, over all times: about 4 GB of JSON.
-constexpr uint64_t kMaxPoseVertices = uint64_t{1} << 27;
-
 CommandSpec make_spec() {
   CommandSpec spec = {
       "pose",
@@ -108,23 +105,9 @@ int run_pose(const Args& args) {
   PoseSource poses;
   if (std::string e = poses.init(asset, animation, opt); !e.empty()) return fail_usage("pose", e);
 
-  // Several nodes may instance one mesh, so a small file can ask for far more output than its decode
-  // budget allowed in memory: count before writing anything. Real models are far below the limit
-  // (CesiumMan: 3 273 vertices, a thousand times is 3.3 M).
+  if (std::string e = check_vertex_budget(asset, scene, times.size(), "time", "to write", "pose"); !e.empty())
+    return fail_usage("pose", path + ": " + e);
   const std::vector<int> in_scene = scene::scene_nodes(asset, scene);
-  uint64_t per_frame = 0, instances = 0;
-  for (int n : in_scene) {
-    const scene::Node& node = asset.nodes[n];
-    if (node.mesh < 0) continue;
-    ++instances;
-    for (const scene::Primitive& p : asset.meshes[node.mesh].primitives) per_frame += p.positions.size();
-  }
-  if (per_frame * times.size() > kMaxPoseVertices)
-    return fail_usage("pose", path + ": " + std::to_string(times.size()) + " time" +
-                                  (times.size() == 1 ? "" : "s") + " x " + std::to_string(instances) +
-                                  " mesh instances = " + std::to_string(per_frame * times.size()) +
-                                  " vertices to write, over pose's limit of " +
-                                  std::to_string(kMaxPoseVertices));
 
   std::FILE* out = stdout;
   std::unique_ptr<std::FILE, int (*)(std::FILE*)> file(nullptr, std::fclose);

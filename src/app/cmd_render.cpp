@@ -133,6 +133,12 @@ int run_render(const Args& args) {
                                   opt.value_or("fps", ""), !blend_requested(opt), times);
       !e.empty())
     return fail_usage("render", e);
+  // Per frame: a frame is drawn and written before the next, so only one frame's work must be bounded.
+  if (std::string e =
+          check_vertex_budget(asset, scene, crowd_mode ? static_cast<uint64_t>(crowd_options.count) : 1,
+                              crowd_mode ? "crowd instance" : "frame", "to draw per frame", "render");
+      !e.empty())
+    return fail_usage("render", model + ": " + e);
   const int frames = static_cast<int>(times.size());
   if (frames > 1 && !pattern.has_number())
     return fail_usage("render", "--output " + pattern_text + ": rendering " + std::to_string(frames) +

@@ -2,6 +2,7 @@
 
 #include "app/cli.hpp"
 #include "gltf/load.hpp"
+#include "scene/hierarchy.hpp"
 
 #include <cmath>
 #include <cstdio>
@@ -90,6 +91,25 @@ std::string frame_times(const scene::Asset& asset, int animation, const std::str
     times.push_back(wrap && length > 0.0f ? start + std::fmod(offset, length) : start + offset);
   }
   return {};
+}
+
+std::string check_vertex_budget(const scene::Asset& asset, int scene, uint64_t repeats,
+                                const std::string& what, const std::string& doing,
+                                const std::string& command) {
+  uint64_t per_repeat = 0, instances = 0;
+  for (int n : scene::scene_nodes(asset, scene)) {
+    const scene::Node& node = asset.nodes[static_cast<size_t>(n)];
+    if (node.mesh < 0) continue;
+    ++instances;
+    for (const scene::Primitive& p : asset.meshes[static_cast<size_t>(node.mesh)].primitives)
+      per_repeat += p.positions.size();
+  }
+  // per_repeat <= nodes x the decode budget's vertices, far from overflowing 64 bits with `repeats`.
+  if (per_repeat * repeats <= kMaxVerticesPerRun) return {};
+  return std::to_string(repeats) + " " + what + (repeats == 1 ? "" : "s") + " x " +
+         std::to_string(instances) + " mesh instance" + (instances == 1 ? "" : "s") + " = " +
+         std::to_string(per_repeat * repeats) + " vertices " + doing + ", over " + command + "'s limit of " +
+         std::to_string(kMaxVerticesPerRun);
 }
 
 std::string model_stem(const std::string& path) {

@@ -4,6 +4,7 @@
 
 #include "scene/asset.hpp"
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -26,6 +27,20 @@ std::string select_scene(const scene::Asset& asset, const std::string& text, int
 std::string frame_times(const scene::Asset& asset, int animation, const std::string& time_text,
                         const std::string& frames_text, const std::string& fps_text, bool wrap,
                         std::vector<float>& times);
+
+// Several nodes may instance one mesh, so a file of a few kB can ask for far more work than its decode
+// budget let it hold in memory (200 nodes x a 10^6-vertex mesh). `pose` and `render` count first and
+// refuse past this many vertices: real scenes are far below it (a crowd of 1 000 CesiumMen draws 3.3 M
+// a frame).
+constexpr uint64_t kMaxVerticesPerRun = uint64_t{1} << 27;
+
+// "" when `repeats` (times, or crowd instances) x the vertices of every mesh node of `scene` stays
+// within kMaxVerticesPerRun; else the one-line reason, e.g. "1 time x 200 mesh instances =
+// 200000000 vertices to write, over pose's limit of 134217728". `what` names the repeats ("time",
+// "crowd instance"), `doing` the work ("to write", "to draw"), `command` the subcommand.
+std::string check_vertex_budget(const scene::Asset& asset, int scene, uint64_t repeats,
+                                const std::string& what, const std::string& doing,
+                                const std::string& command);
 
 // The file name without folders and extension: "path/CesiumMan.gltf" → "CesiumMan".
 std::string model_stem(const std::string& path);

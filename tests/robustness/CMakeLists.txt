@@ -50,3 +50,7 @@ add_test(NAME robustness_pose_instanced_mesh_over_the_output_limit
          COMMAND run_bounded 200 2 "1 time x 200 mesh instances = 200000000 vertices to write"
                  ${GLSKIN_BIN} pose ${ROBUSTNESS_CASES}/instanced_mesh_200_nodes.gltf --output ${OUT}/instanced.json
                  --overwrite --quiet)
+add_test(NAME robustness_render_instanced_mesh_over_the_vertex_limit
+         COMMAND run_bounded 200 2 "1 frame x 200 mesh instances = 200000000 vertices to draw per frame"
+                 ${GLSKIN_BIN} render ${ROBUSTNESS_CASES}/instanced_mesh_200_nodes.gltf --output ${OUT}/instanced.png
+                 --overwrite --quiet)
