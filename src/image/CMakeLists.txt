@@ -1,4 +1,4 @@
-# glskin_image: PNG read/write (Debian's compiled stb: no STB_*_IMPLEMENTATION here), image metrics,
+# glskin_image: PNG read (Debian's compiled stb: no STB_*_IMPLEMENTATION here) and write (zlib), image metrics,
 # diff images and contact sheets. No GL.
 add_library(glskin_image STATIC
   image.cpp
@@ -8,5 +8,5 @@ add_library(glskin_image STATIC
 )
 target_link_libraries(glskin_image
   PUBLIC glskin_options
-  PRIVATE PkgConfig::STB
+  PRIVATE PkgConfig::STB ZLIB::ZLIB
 )

@@ -1,4 +1,4 @@
-// PNG files through stb (stb_image_write to write, stb_image to read).
+// PNG files: written with zlib (png_io.cpp says why), read through stb_image.
 #pragma once
 
 #include <string>
