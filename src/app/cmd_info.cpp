@@ -52,20 +52,6 @@ const char* interpolation_name(scene::Interpolation i) {
   return "?";
 }
 
-const char* path_name(scene::TargetPath p) {
-  switch (p) {
-    case scene::TargetPath::Translation:
-      return "translation";
-    case scene::TargetPath::Rotation:
-      return "rotation";
-    case scene::TargetPath::Scale:
-      return "scale";
-    case scene::TargetPath::Weights:
-      return "weights";
-  }
-  return "?";
-}
-
 std::string quoted(const std::string& name) {
   return name.empty() ? "(unnamed)" : "'" + name + "'";
 }
@@ -158,7 +144,7 @@ int run_info(const Args& args) {
     const auto& anim = a.animations[i];
     std::set<std::string> modes, paths;
     for (const auto& ch : anim.channels) {
-      paths.insert(path_name(ch.path));
+      paths.insert(scene::target_path_name(ch.path));
       modes.insert(interpolation_name(anim.samplers[ch.sampler].interpolation));
     }
     auto join = [](const std::set<std::string>& items) {

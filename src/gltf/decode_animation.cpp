@@ -17,19 +17,6 @@ scene::TargetPath parse_path(const std::string& path) {
   return scene::TargetPath::Translation;
 }
 
-const char* path_name(scene::TargetPath path) {
-  switch (path) {
-    case scene::TargetPath::Rotation:
-      return "rotation";
-    case scene::TargetPath::Scale:
-      return "scale";
-    case scene::TargetPath::Weights:
-      return "weights";
-    default:
-      return "translation";
-  }
-}
-
 bool is_normalized_int(const AccessorInfo& info) {
   return info.normalized && info.component_type != kFloat && info.component_type != kUnsignedInt;
 }
@@ -43,14 +30,16 @@ void check_output_type(const AccessorInfo& info, int accessor, scene::TargetPath
                      : path == scene::TargetPath::Weights ? "SCALAR"
                                                           : "VEC3";
   if (info.type != type)
-    fail(at, name + " has type " + info.type + ", expected " + type + " for " + path_name(path));
+    fail(at,
+         name + " has type " + info.type + ", expected " + type + " for " + scene::target_path_name(path));
   const bool ok = info.component_type == kFloat ||
                   (path == scene::TargetPath::Translation || path == scene::TargetPath::Scale
                        ? info.component_type != kUnsignedInt
                        : is_normalized_int(info));
   if (!ok)
     fail(at, name + " has component type " + component_name(info.component_type) +
-                 (info.normalized ? " (normalized)" : "") + ", not allowed for " + path_name(path));
+                 (info.normalized ? " (normalized)" : "") + ", not allowed for " +
+                 scene::target_path_name(path));
 }
 
 // Rotation keys must be unit quaternions (3.11): a zero key becomes the identity, others are normalized,

@@ -38,7 +38,15 @@ struct Node {
   std::vector<float> weights;  // morph weights overriding mesh.weights (empty = use the mesh's)
 };
 
-enum class PrimitiveMode : uint8_t { Points, Lines, LineLoop, LineStrip, Triangles, TriangleStrip, TriangleFan };
+enum class PrimitiveMode : uint8_t {
+  Points,
+  Lines,
+  LineLoop,
+  LineStrip,
+  Triangles,
+  TriangleStrip,
+  TriangleFan
+};
 
 struct MorphTarget {
   std::vector<glm::vec3> positions;  // displacements; empty when the target has none
@@ -48,13 +56,13 @@ struct MorphTarget {
 struct Primitive {
   PrimitiveMode mode = PrimitiveMode::Triangles;
   std::vector<glm::vec3> positions;
-  std::vector<glm::vec3> normals;          // empty when the file has none (renderer computes flat)
-  std::vector<glm::vec2> texcoords0;       // empty when absent
-  std::vector<glm::u16vec4> joints0;       // empty when unskinned; indices into Skin::joints
-  std::vector<glm::vec4> weights0;         // same size as joints0, renormalized to sum 1 by the loader
-  std::vector<glm::u16vec4> joints1;       // JOINTS_1 / WEIGHTS_1: influences 5..8, empty when absent
+  std::vector<glm::vec3> normals;     // empty when the file has none (renderer computes flat)
+  std::vector<glm::vec2> texcoords0;  // empty when absent
+  std::vector<glm::u16vec4> joints0;  // empty when unskinned; indices into Skin::joints
+  std::vector<glm::vec4> weights0;    // same size as joints0, renormalized to sum 1 by the loader
+  std::vector<glm::u16vec4> joints1;  // JOINTS_1 / WEIGHTS_1: influences 5..8, empty when absent
   std::vector<glm::vec4> weights1;
-  std::vector<uint32_t> indices;           // empty = non-indexed
+  std::vector<uint32_t> indices;  // empty = non-indexed
   std::vector<MorphTarget> targets;
   int material = -1;
 };
@@ -67,20 +75,35 @@ struct Mesh {
 
 struct Skin {
   std::string name;
-  std::vector<int> joints;                        // node indices
-  std::vector<glm::mat4> inverse_bind_matrices;   // one per joint; identity when the file has none
+  std::vector<int> joints;                       // node indices
+  std::vector<glm::mat4> inverse_bind_matrices;  // one per joint; identity when the file has none
   int skeleton = -1;
 };
 
 enum class Interpolation : uint8_t { Step, Linear, CubicSpline };
 enum class TargetPath : uint8_t { Translation, Rotation, Scale, Weights };
 
+// The glTF spelling of a channel's target path ("translation", "rotation", "scale", "weights").
+inline const char* target_path_name(TargetPath path) {
+  switch (path) {
+    case TargetPath::Rotation:
+      return "rotation";
+    case TargetPath::Scale:
+      return "scale";
+    case TargetPath::Weights:
+      return "weights";
+    case TargetPath::Translation:
+      break;
+  }
+  return "translation";
+}
+
 // One glTF animation sampler. `values` is flat: `components` floats per element, in file order.
 // For rotations the 4 components are (x, y, z, w) as glTF stores them. For CUBICSPLINE each key
 // holds three elements in a row: in-tangent, value, out-tangent (glTF 2.0, Appendix C).
 // For weights, `components` = the number of morph targets.
 struct Sampler {
-  std::vector<float> times;   // strictly increasing, validated by the loader
+  std::vector<float> times;  // strictly increasing, validated by the loader
   std::vector<float> values;
   int components = 0;
   Interpolation interpolation = Interpolation::Linear;
@@ -101,7 +124,7 @@ struct Animation {
 };
 
 struct Image {
-  std::string uri;        // for messages; empty for embedded
+  std::string uri;  // for messages; empty for embedded
   int width = 0;
   int height = 0;
   std::vector<uint8_t> rgba;  // 8-bit RGBA, rows top to bottom; empty when it could not be read
@@ -133,10 +156,10 @@ struct Material {
 struct Camera {
   std::string name;
   bool perspective = true;
-  float yfov = 0.8f;        // radians
-  float aspect = 0.0f;      // 0 = use the viewport's
+  float yfov = 0.8f;    // radians
+  float aspect = 0.0f;  // 0 = use the viewport's
   float znear = 0.01f;
-  float zfar = 0.0f;        // 0 = infinite
+  float zfar = 0.0f;               // 0 = infinite
   float xmag = 1.0f, ymag = 1.0f;  // orthographic
 };
 

@@ -35,6 +35,26 @@ using detail::dot3;
 using detail::dot4;
 using detail::store3;
 
+// Σ sᵢ wᵢ q̂ᵢ, one register per quaternion (glm::quat holds x y z w): the first influence added is the
+// pivot, a later one whose real part points away from it (dot < 0) enters negated (antipodality).
+struct DualQuatBlend {
+  __m128 real = _mm_setzero_ps(), dual = _mm_setzero_ps(), pivot = _mm_setzero_ps();
+  bool have_pivot = false;
+
+  void add(const math::DualQuat& q, float w) {
+    const __m128 r = _mm_loadu_ps(&q.real.x);
+    if (!have_pivot) {
+      pivot = r;
+      have_pivot = true;
+    } else if (dot4(r, pivot) < 0.0f) {
+      w = -w;
+    }
+    const __m128 ww = _mm_set1_ps(w);
+    real = _mm_add_ps(real, _mm_mul_ps(ww, r));
+    dual = _mm_add_ps(dual, _mm_mul_ps(ww, _mm_loadu_ps(&q.dual.x)));
+  }
+};
+
 // Normalizes the blended dual quaternion and moves p (and n) by it: the end of the DQS vertex step.
 inline void finish_dqs(__m128 real, __m128 dual, const glm::vec3& p, const glm::vec3& n, float* out_p,
                        float* out_n) {
@@ -109,7 +129,7 @@ void skin_primitive_dqs(const scene::Primitive& prim, const std::vector<glm::mat
     return;
   }
   const bool eight = prim.joints1.size() == count && prim.weights1.size() == count;
-  const size_t morphs = std::min(prim.targets.size(), morph_weights.size());
+  const SkinSource source = skin_source(prim, morph_weights, with_normals);
   dual_quat_palette(palette, scratch.dq, scratch.rigid);
   const size_t joint_count = palette.size();
   // Plain pointers: each thread_local access would otherwise go through its TLS lookup.
@@ -117,39 +137,23 @@ void skin_primitive_dqs(const scene::Primitive& prim, const std::vector<glm::mat
   const uint8_t* rigid_joint = scratch.rigid.data();
 
   for (size_t v = 0; v < count; ++v) {
-    glm::vec3 p = prim.positions[v];
-    glm::vec3 n = with_normals ? prim.normals[v] : glm::vec3(0.0f);
-    for (size_t t = 0; t < morphs; ++t) {
-      const float w = morph_weights[t];
-      if (w == 0.0f) continue;
-      const scene::MorphTarget& target = prim.targets[t];
-      if (target.positions.size() == count) p += w * target.positions[v];
-      if (with_normals && target.normals.size() == count) n += w * target.normals[v];
-    }
+    const glm::vec3 p = source.positions[v];
+    const glm::vec3 n = with_normals ? source.normals[v] : glm::vec3(0.0f);
 #if defined(__SSE2__)
     if (!eight) {  // the usual 4 influences: rigidity checked while blending, no indirection
       const glm::u16vec4 jv = prim.joints0[v];
       const glm::vec4 wv = prim.weights0[v];
-      __m128 real = _mm_setzero_ps(), dual = _mm_setzero_ps(), pivot = _mm_setzero_ps();
-      bool have_pivot = false, rigid = true;
+      DualQuatBlend blend;
+      bool rigid = true;
       for (int i = 0; i < 4 && rigid; ++i) {
         const uint16_t j = jv[i];
-        float w = wv[i];
+        const float w = wv[i];
         if (w == 0.0f || j >= joint_count) continue;
         rigid = rigid_joint[j] != 0;
-        const __m128 r = _mm_loadu_ps(&dqs[j].real.x);
-        if (!have_pivot) {
-          pivot = r;
-          have_pivot = true;
-        } else if (dot4(r, pivot) < 0.0f) {
-          w = -w;
-        }
-        const __m128 ww = _mm_set1_ps(w);
-        real = _mm_add_ps(real, _mm_mul_ps(ww, r));
-        dual = _mm_add_ps(dual, _mm_mul_ps(ww, _mm_loadu_ps(&dqs[j].dual.x)));
+        blend.add(dqs[j], w);
       }
       if (rigid) {
-        finish_dqs(real, dual, p, n, &positions[v].x, with_normals ? &(*normals)[v].x : nullptr);
+        finish_dqs(blend.real, blend.dual, p, n, &positions[v].x, with_normals ? &(*normals)[v].x : nullptr);
         continue;
       }  // else the general code below: its LBS fallback
     }
@@ -180,25 +184,15 @@ void skin_primitive_dqs(const scene::Primitive& prim, const std::vector<glm::mat
 
 #if defined(__SSE2__)
     // The same steps with one register per quaternion (lane 3 of the vec3 values unused).
-    __m128 real = _mm_setzero_ps(), dual = _mm_setzero_ps(), pivot = _mm_setzero_ps();
-    bool have_pivot = false;
+    DualQuatBlend blend;
     for (int s = 0; s < in.sets; ++s)
       for (int i = 0; i < 4; ++i) {
         const uint16_t j = (*in.joints[s])[i];
-        float w = (*in.weights[s])[i];
+        const float w = (*in.weights[s])[i];
         if (w == 0.0f || j >= joint_count) continue;
-        const __m128 r = _mm_loadu_ps(&dqs[j].real.x);  // glm::quat holds x y z w
-        if (!have_pivot) {
-          pivot = r;
-          have_pivot = true;
-        } else if (dot4(r, pivot) < 0.0f) {
-          w = -w;
-        }
-        const __m128 ww = _mm_set1_ps(w);
-        real = _mm_add_ps(real, _mm_mul_ps(ww, r));
-        dual = _mm_add_ps(dual, _mm_mul_ps(ww, _mm_loadu_ps(&dqs[j].dual.x)));
+        blend.add(dqs[j], w);
       }
-    finish_dqs(real, dual, p, n, &positions[v].x, with_normals ? &(*normals)[v].x : nullptr);
+    finish_dqs(blend.real, blend.dual, p, n, &positions[v].x, with_normals ? &(*normals)[v].x : nullptr);
 #else
     glm::vec4 real(0.0f), dual(0.0f), pivot(0.0f);
     bool have_pivot = false;

@@ -88,13 +88,15 @@ template <bool kNormals, bool kEight, bool kLast>
   }
 }
 
-// The common case, with nothing to decide per vertex: skinned, unmorphed, every joint in range.
+// The common case, with nothing to decide per vertex: skinned, every joint in range (morphing, if
+// any, already done into `source`).
 template <bool kNormals, bool kEight>
-[[gnu::always_inline]] inline void skin_unchecked(const scene::Primitive& prim, const glm::mat4* palette,
-                                                  glm::vec3* out_positions, glm::vec3* out_normals) {
+[[gnu::always_inline]] inline void skin_unchecked(const scene::Primitive& prim, const SkinSource& source,
+                                                  const glm::mat4* palette, glm::vec3* out_positions,
+                                                  glm::vec3* out_normals) {
   const size_t count = prim.positions.size();
-  const glm::vec3* positions = prim.positions.data();
-  const glm::vec3* normals = prim.normals.data();
+  const glm::vec3* positions = source.positions;
+  const glm::vec3* normals = source.normals;
   const glm::u16vec4* joints0 = prim.joints0.data();
   const glm::vec4* weights0 = prim.weights0.data();
   const glm::u16vec4* joints1 = prim.joints1.data();
@@ -142,31 +144,26 @@ void skin_primitive(const scene::Primitive& prim, const std::vector<glm::mat4>& 
     return;
   }
   const bool eight = prim.joints1.size() == count && prim.weights1.size() == count;
-  const size_t morphs = std::min(prim.targets.size(), morph_weights.size());
+  const SkinSource source = skin_source(prim, morph_weights, with_normals);
 
 #if defined(__SSE2__)
-  if (morphs == 0 && joints_below(prim.joints0, palette.size()) &&
-      (!eight || joints_below(prim.joints1, palette.size()))) {
+  if (joints_below(prim.joints0, palette.size()) && (!eight || joints_below(prim.joints1, palette.size()))) {
     glm::vec3* out_n = with_normals ? normals->data() : nullptr;
-    if (with_normals && eight) skin_unchecked<true, true>(prim, palette.data(), positions.data(), out_n);
-    if (with_normals && !eight) skin_unchecked<true, false>(prim, palette.data(), positions.data(), out_n);
-    if (!with_normals && eight) skin_unchecked<false, true>(prim, palette.data(), positions.data(), out_n);
-    if (!with_normals && !eight) skin_unchecked<false, false>(prim, palette.data(), positions.data(), out_n);
+    if (with_normals && eight)
+      skin_unchecked<true, true>(prim, source, palette.data(), positions.data(), out_n);
+    if (with_normals && !eight)
+      skin_unchecked<true, false>(prim, source, palette.data(), positions.data(), out_n);
+    if (!with_normals && eight)
+      skin_unchecked<false, true>(prim, source, palette.data(), positions.data(), out_n);
+    if (!with_normals && !eight)
+      skin_unchecked<false, false>(prim, source, palette.data(), positions.data(), out_n);
     return;
   }
 #endif
 
   for (size_t v = 0; v < count; ++v) {
-    glm::vec3 p = prim.positions[v];
-    glm::vec3 n = with_normals ? prim.normals[v] : glm::vec3(0.0f);
-    for (size_t t = 0; t < morphs; ++t) {
-      const float w = morph_weights[t];
-      if (w == 0.0f) continue;
-      const scene::MorphTarget& target = prim.targets[t];
-      if (target.positions.size() == count) p += w * target.positions[v];
-      if (with_normals && target.normals.size() == count) n += w * target.normals[v];
-    }
-
+    const glm::vec3 p = source.positions[v];
+    const glm::vec3 n = with_normals ? source.normals[v] : glm::vec3(0.0f);
 #if defined(__SSE2__)
     if (!palette.empty()) {  // (an empty palette: every influence out of range, the scalar code below)
       __m128 m[4] = {_mm_setzero_ps(), _mm_setzero_ps(), _mm_setzero_ps(), _mm_setzero_ps()};

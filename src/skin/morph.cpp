@@ -1,6 +1,7 @@
 #include "skin/morph.hpp"
 
 #include <algorithm>
+#include <cstddef>
 
 namespace glskin::skin {
 
@@ -30,6 +31,17 @@ void morph_primitive(const scene::Primitive& prim, const std::vector<float>& mor
       const float len = glm::length(n);
       if (len > 0.0f) n /= len;
     }
+}
+
+SkinSource skin_source(const scene::Primitive& prim, const std::vector<float>& morph_weights,
+                       bool with_normals) {
+  const size_t morphs = std::min(prim.targets.size(), morph_weights.size());
+  if (std::all_of(morph_weights.begin(), morph_weights.begin() + static_cast<std::ptrdiff_t>(morphs),
+                  [](float w) { return w == 0.0f; }))
+    return {prim.positions.data(), prim.normals.data()};
+  thread_local std::vector<glm::vec3> positions, normals;
+  morph_primitive(prim, morph_weights, positions, with_normals ? &normals : nullptr);
+  return {positions.data(), normals.data()};
 }
 
 }  // namespace glskin::skin

@@ -16,4 +16,14 @@ namespace glskin::skin {
 void morph_primitive(const scene::Primitive& prim, const std::vector<float>& morph_weights,
                      std::vector<glm::vec3>& positions, std::vector<glm::vec3>* normals);
 
+// The vertices skinning starts from: the primitive's own arrays, or, when a target has a non-zero
+// weight, morph_primitive's result in buffers owned by the calling thread (reused: no allocation once
+// grown), valid until the thread's next call. `normals` is meaningful only when `with_normals`.
+struct SkinSource {
+  const glm::vec3* positions;
+  const glm::vec3* normals;
+};
+SkinSource skin_source(const scene::Primitive& prim, const std::vector<float>& morph_weights,
+                       bool with_normals);
+
 }  // namespace glskin::skin
