@@ -14,9 +14,11 @@ namespace glskin::gpu {
 std::string capture_skinned_positions(const GlApi& gl, const scene::Primitive& primitive,
                                       const std::vector<glm::mat4>& palette, std::vector<glm::vec3>& out,
                                       std::vector<glm::vec3>* normals, const glm::mat4& model,
-                                      const std::vector<float>& morph_weights, Skinning method) {
+                                      const std::vector<float>& morph_weights, Skinning method,
+                                      std::vector<glm::vec4>* tangents) {
   out.clear();
   if (normals != nullptr) normals->clear();
+  if (tangents != nullptr) tangents->clear();
   // Captured per vertex in vertex order: drop the indices and keep the attributes as they are.
   scene::Primitive points = primitive;
   points.mode = scene::PrimitiveMode::Points;
@@ -26,7 +28,7 @@ std::string capture_skinned_positions(const GlApi& gl, const scene::Primitive& p
 
   ProgramSource source;
   source.vertex = shaders::kSkinVert;
-  source.feedback_varyings = {"v_world_position", "v_world_normal"};
+  source.feedback_varyings = {"v_world_position", "v_world_normal", "v_world_tangent"};
   GLuint program = 0;
   if (std::string error = build_program(gl, source, program); !error.empty())
     return "capture program: " + error;
@@ -54,7 +56,9 @@ std::string capture_skinned_positions(const GlApi& gl, const scene::Primitive& p
   write_palette(gl, gpu_palette, palette);
 
   GLuint feedback = 0;
-  const size_t stride = 2 * sizeof(glm::vec3);
+  // Interleaved per vertex: position xyz, normal xyz, tangent xyzw (10 floats).
+  constexpr size_t kFloats = 10;
+  const size_t stride = kFloats * sizeof(float);
   gl.GenBuffers(1, &feedback);
   gl.BindBuffer(GL_TRANSFORM_FEEDBACK_BUFFER, feedback);
   gl.BufferData(GL_TRANSFORM_FEEDBACK_BUFFER, static_cast<GLsizeiptr>(count * stride), nullptr,
@@ -98,7 +102,7 @@ std::string capture_skinned_positions(const GlApi& gl, const scene::Primitive& p
   gl.Disable(GL_RASTERIZER_DISCARD);
   gl.BindVertexArray(0);
 
-  std::vector<glm::vec3> captured(2 * count);
+  std::vector<float> captured(kFloats * count);
   gl.GetBufferSubData(GL_TRANSFORM_FEEDBACK_BUFFER, 0, static_cast<GLsizeiptr>(count * stride),
                       captured.data());
   const GLenum error = gl.GetError();
@@ -118,9 +122,12 @@ std::string capture_skinned_positions(const GlApi& gl, const scene::Primitive& p
 
   out.resize(count);
   if (normals != nullptr) normals->resize(count);
+  if (tangents != nullptr) tangents->resize(count);
   for (size_t i = 0; i < count; ++i) {
-    out[i] = captured[2 * i];
-    if (normals != nullptr) (*normals)[i] = captured[2 * i + 1];
+    const float* v = captured.data() + kFloats * i;
+    out[i] = glm::vec3(v[0], v[1], v[2]);
+    if (normals != nullptr) (*normals)[i] = glm::vec3(v[3], v[4], v[5]);
+    if (tangents != nullptr) (*tangents)[i] = glm::vec4(v[6], v[7], v[8], v[9]);
   }
   return "";
 }
