@@ -2,6 +2,7 @@
 #include "app/cli.hpp"
 #include "app/commands.hpp"
 #include "app/model_options.hpp"
+#include "app/shading_cli.hpp"
 #include "viewer/blend_mixer.hpp"
 #include "viewer/viewer.hpp"
 
@@ -11,42 +12,64 @@
 namespace glskin::app {
 namespace {
 
-const CommandSpec kSpec = {
-    "view",
-    "[MODEL] [options]",
-    "Opens a glTF model in a window (GLFW, OpenGL 3.3 core, Dear ImGui): orbit/pan/zoom, play and scrub\n"
-    "its animations, skeleton, joint picking, wireframe, normals, stats, screenshots (P). Press H in the\n"
-    "window for the keys. Needs a display; 'glskin render' draws frames headless. Drop a file on the\n"
-    "window to open it.",
-    {
-        {"animation", "INDEX|NAME", "animation to start with (default 0; 'none' = rest pose)"},
-        {"joint", "NAME|NODE", "pick this joint at the start (its axes and TRS are shown)"},
-        {"size", "WxH", "window size in pixels (default 1280x800)"},
-        {"background", "RRGGBB", "background colour, sRGB hex (default 30343c, as render)"},
-        {"camera", "N", "start looking through the file's camera N (C cycles; a drag returns to orbit)"},
-        {"skinning", "lbs|dqs",
-         "start with linear blend or dual quaternion skinning (default lbs; D switches)"},
-        {"demo", "NAME", "show a lecture demo instead of a model (see glskin demo --list)"},
-        {"time", "T", "start paused at T seconds (as render --time)"},
-        {"blend-weights", "W0,W1,...",
-         "start in blend mode: clip i at weight Wi (normalized; as render --blend CLIP:W,...)"},
-        {"ik-chain", "ROOT,TIP", "start with IK on the joint chain ROOT..TIP (as render --ik-chain)"},
-        {"ik-target", "X,Y,Z", "the IK target, world space (as render --ik-target)"},
-        {"exit-after-frames", "N", "render N frames, then exit 0 (scripting and tests)"},
-        {"screenshot", "PATH",
-         "write the last frame's back buffer to PATH before the swap (implies "
-         "--exit-after-frames 1 unless given)"},
-        {"no-ui", "", "no panel and no skeleton: the picture 'glskin render' makes"},
-        {"then-open", "PATH", "after the first frame, open PATH as if it had been dropped (tests)"},
-        {"keys", "KEYS",
-         "after the first frame, press these keys: letters as on the keyboard, ' ' Space, "
-         "'<' Left, '>' Right, '?' F1, '^' Home (tests)"},
-        {"then-size", "WxH", "after the first frame, resize the window (tests)"},
-        {"quiet", "", "print nothing but errors"},
-        resource_root_option(),
-    },
-    0,
-    1};
+CommandSpec make_spec() {
+  CommandSpec spec = {
+      "view",
+      "[MODEL] [options]",
+      "Opens a glTF model in a window (GLFW, OpenGL 3.3 core, Dear ImGui): orbit/pan/zoom, play and scrub\n"
+      "its animations, skeleton, joint picking, wireframe, normals, stats, screenshots (P). Press H in the\n"
+      "window for the keys. Needs a display; 'glskin render' draws frames headless. Drop a file on the\n"
+      "window to open it.",
+      {
+          {"animation", "INDEX|NAME", "animation to start with (default 0; 'none' = rest pose)"},
+          {"joint", "NAME|NODE", "pick this joint at the start (its axes and TRS are shown)"},
+          {"size", "WxH", "window size in pixels (default 1280x800)"},
+          {"background", "RRGGBB", "background colour, sRGB hex (default 30343c, as render)"},
+          {"camera", "N", "start looking through the file's camera N (C cycles; a drag returns to orbit)"},
+          {"skinning", "lbs|dqs",
+           "start with linear blend or dual quaternion skinning (default lbs; D switches)"},
+          {"demo", "NAME", "show a lecture demo instead of a model (see glskin demo --list)"},
+          {"time", "T", "start paused at T seconds (as render --time)"},
+          {"blend-weights", "W0,W1,...",
+           "start in blend mode: clip i at weight Wi (normalized; as render --blend CLIP:W,...)"},
+          {"ik-chain", "ROOT,TIP", "start with IK on the joint chain ROOT..TIP (as render --ik-chain)"},
+          {"ik-target", "X,Y,Z", "the IK target, world space (as render --ik-target)"},
+          {"exit-after-frames", "N", "render N frames, then exit 0 (scripting and tests)"},
+          {"screenshot", "PATH",
+           "write the last frame's back buffer to PATH before the swap (implies "
+           "--exit-after-frames 1 unless given)"},
+          {"no-ui", "", "no panel and no skeleton: the picture 'glskin render' makes"},
+          {"then-open", "PATH", "after the first frame, open PATH as if it had been dropped (tests)"},
+          {"keys", "KEYS",
+           "after the first frame, press these keys: letters as on the keyboard, ' ' Space, "
+           "'<' Left, '>' Right, '?' F1, '^' Home (tests)"},
+          {"then-size", "WxH", "after the first frame, resize the window (tests)"},
+          {"quiet", "", "print nothing but errors"},
+          {"ground", "on|off",
+           "the ground grid at the model's lowest point (default on; off with --no-ui; G switches)"},
+          {"shadow", "on|off",
+           "the main directional light's shadow on the ground (default on; off with --no-ui; S switches)"},
+          {"pick", "X,Y",
+           "after the first frame, click view pixel X,Y (from the top left) and print the picked primitive's "
+           "material, as the panel shows it (tests)"},
+          resource_root_option(),
+      },
+      0,
+      1};
+  // The shading options of render (its --background is view's own, above).
+  for (OptionSpec& o : shading_cli_options())
+    if (o.name != "background") spec.options.push_back(o);
+  return spec;
+}
+
+const CommandSpec kSpec = make_spec();
+
+// "on" / "off" into 1 / 0; false for anything else.
+bool parse_on_off(const std::string& text, int& out) {
+  if (text != "on" && text != "off") return false;
+  out = text == "on" ? 1 : 0;
+  return true;
+}
 
 }  // namespace
 
@@ -95,6 +118,18 @@ int run_view(const Args& args) {
     return fail_usage("view", "--exit-after-frames " + *n + ": expected a frame count of 1 or more");
   options.screenshot = opt.value_or("screenshot", "");
   if (!options.screenshot.empty() && options.exit_after_frames == 0) options.exit_after_frames = 1;
+  {
+    gpu::RenderOptions render;  // only its shading is taken: view keeps its own --background
+    if (std::string e = parse_shading_cli(opt, render); !e.empty()) return fail_usage("view", e);
+    options.shading = render.shading;
+  }
+  if (auto g = opt.value("ground"); g && !parse_on_off(*g, options.ground))
+    return fail_usage("view", "--ground " + *g + ": expected on or off");
+  if (auto g = opt.value("shadow"); g && !parse_on_off(*g, options.shadow))
+    return fail_usage("view", "--shadow " + *g + ": expected on or off");
+  if (auto p = opt.value("pick"); p && (!parse_float_list(*p, options.pick) || options.pick.size() != 2 ||
+                                        !(options.pick[0] >= 0.0f) || !(options.pick[1] >= 0.0f)))
+    return fail_usage("view", "--pick " + *p + ": expected pixel coordinates X,Y (>= 0)");
   options.then_open = opt.value_or("then-open", "");
   options.keys = opt.value_or("keys", "");
   options.no_ui = opt.has("no-ui");

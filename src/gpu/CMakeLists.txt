@@ -7,6 +7,8 @@ set(glskin_shaders
   mesh.frag kMeshFrag
   lines.vert kLinesVert
   lines.frag kLinesFrag
+  ground.vert kGroundVert
+  ground.frag kGroundFrag
 )
 set(glskin_shader_sources)
 list(LENGTH glskin_shaders shader_list_length)
@@ -36,6 +38,7 @@ add_library(glskin_gpu STATIC
   gpu_asset.cpp
   renderer.cpp
   debug_lines.cpp
+  ground.cpp
   skin_capture.cpp
   shading_options.cpp
   morph_selection.cpp

@@ -8,5 +8,7 @@ extern const char* const kSkinVert;   // shaders/skin.vert: linear blend skinnin
 extern const char* const kMeshFrag;   // shaders/mesh.frag: directional light + ambient, sRGB output
 extern const char* const kLinesVert;  // shaders/lines.vert: debug lines and points
 extern const char* const kLinesFrag;  // shaders/lines.frag
+extern const char* const kGroundVert;  // shaders/ground.vert: the ground quad (src/gpu/ground.cpp)
+extern const char* const kGroundFrag;  // shaders/ground.frag: grid lines and the shadow-map shadow
 
 }  // namespace glskin::gpu::shaders

@@ -15,6 +15,8 @@ add_library(glskin_viewer STATIC
   skeleton_overlay.cpp
   joint_names.cpp
   normals_overlay.cpp
+  material_info.cpp
+  primitive_pick.cpp
   screenshot.cpp
   panel.cpp
   demo_view.cpp

@@ -8,7 +8,10 @@
 #include <glm/gtc/quaternion.hpp>
 #include <glm/gtx/matrix_decompose.hpp>
 
+#include <cmath>
 #include <cstdio>
+#include <string>
+#include <vector>
 
 namespace glskin::viewer {
 namespace {
@@ -221,6 +224,76 @@ void display_section(ViewState& state, const Model& model) {
   }
 }
 
+// The names of `render --debug-view`, in gpu::DebugView order (split once: the panel allocates nothing per
+// frame).
+const std::vector<std::string>& debug_view_labels() {
+  static const std::vector<std::string> labels = [] {
+    std::vector<std::string> out;
+    const std::string names = gpu::debug_view_names();
+    size_t start = 0;
+    for (size_t bar = names.find('|');; bar = names.find('|', start)) {
+      out.push_back(names.substr(start, bar == std::string::npos ? std::string::npos : bar - start));
+      if (bar == std::string::npos) break;
+      start = bar + 1;
+    }
+    return out;
+  }();
+  return labels;
+}
+
+// Ground and shadow, the debug view, the key light, ambient, exposure and tone mapping: what `render`
+// takes as --ground, --debug-view, --light, --ambient, --exposure and --tone-mapping.
+void shading_section(ViewState& state) {
+  gpu::ShadingOptions& shading = state.shading;
+  ImGui::Checkbox("ground grid (G)", &state.show_ground);
+  ImGui::SameLine();
+  ImGui::Checkbox("shadow (S)", &state.show_shadow);
+  const std::vector<std::string>& views = debug_view_labels();
+  const size_t current = static_cast<size_t>(shading.debug_view);
+  ImGui::SetNextItemWidth(-90.0f);
+  if (ImGui::BeginCombo("debug view", current < views.size() ? views[current].c_str() : "?")) {
+    for (size_t i = 0; i < views.size(); ++i)
+      if (ImGui::Selectable(views[i].c_str(), i == current))
+        shading.debug_view = static_cast<gpu::DebugView>(i);
+    ImGui::EndCombo();
+  }
+  // The key light: the first of the user's lights (render --light); none: a button adds one.
+  if (shading.lights.empty()) {
+    if (ImGui::Button("add a key light")) {
+      shading.lights.push_back(gpu::ShadingOptions{}.lights.front());
+      shading.default_key_light = false;
+    }
+  } else {
+    gpu::PunctualLight& key = shading.lights.front();
+    // Edited as the direction towards the light (as --light DX,DY,DZ takes it), normalized on the way back.
+    glm::vec3 towards = -key.direction;
+    ImGui::SetNextItemWidth(-90.0f);
+    if (ImGui::DragFloat3("key light", &towards.x, 0.01f, -1.0f, 1.0f, "%.2f") &&
+        glm::length(towards) > 1e-4f)
+      key.direction = -glm::normalize(towards);
+    ImGui::SetNextItemWidth(-90.0f);
+    ImGui::SliderFloat("intensity", &key.intensity, 0.0f, 10.0f, "%.2f lx");
+  }
+  ImGui::SetNextItemWidth(-90.0f);
+  ImGui::SliderFloat("ambient", &shading.ambient, 0.0f, 3.0f, "%.2f");
+  ImGui::SetNextItemWidth(-90.0f);
+  ImGui::SliderFloat("exposure", &shading.exposure_ev, -6.0f, 6.0f, "%+.2f EV");
+  int tone = static_cast<int>(shading.tone_mapping);
+  ImGui::SetNextItemWidth(-90.0f);
+  if (ImGui::Combo("tone mapping", &tone, "none\0pbr-neutral\0aces\0"))
+    shading.tone_mapping = static_cast<gpu::ToneMapping>(tone);
+  ImGui::Checkbox("file lights", &shading.file_lights);
+}
+
+// The picked primitive's material (a left click on the mesh picks it).
+void material_section(const ViewState& state) {
+  if (state.material_lines.empty()) {
+    ImGui::TextDisabled("left click the mesh to pick a primitive");
+    return;
+  }
+  for (const std::string& line : state.material_lines) ImGui::TextWrapped("%s", line.c_str());
+}
+
 void joint_section(ViewState& state, const Model& model, const anim::Pose& pose) {
   const scene::Asset& asset = *model.asset;
   char label[96];
@@ -303,6 +376,8 @@ void draw_panel(ViewState& state, const Model& model, Playback& playback, const 
     if (ImGui::CollapsingHeader("IK", state.ik.enabled ? ImGuiTreeNodeFlags_DefaultOpen : 0))
       ik_section(state, model, actions);
     if (ImGui::CollapsingHeader("Display", ImGuiTreeNodeFlags_DefaultOpen)) display_section(state, model);
+    if (ImGui::CollapsingHeader("Shading", ImGuiTreeNodeFlags_DefaultOpen)) shading_section(state);
+    if (ImGui::CollapsingHeader("Material", ImGuiTreeNodeFlags_DefaultOpen)) material_section(state);
     if (ImGui::CollapsingHeader("Joint", ImGuiTreeNodeFlags_DefaultOpen)) joint_section(state, model, pose);
   }
   if (ImGui::CollapsingHeader("Stats", ImGuiTreeNodeFlags_DefaultOpen))
@@ -323,7 +398,7 @@ void draw_help(ViewState& state) {
       {"left drag", "orbit"},
       {"right / middle drag, shift+left", "pan"},
       {"wheel", "zoom"},
-      {"left click", "pick the nearest joint"},
+      {"left click", "pick the nearest joint and the primitive (its material)"},
       {"ctrl + left drag", "move the IK target (IK section)"},
       {"F", "frame all"},
       {"Space", "play / pause"},
@@ -334,6 +409,8 @@ void draw_help(ViewState& state) {
       {"K / X / J", "skeleton / joint axes / joint names"},
       {"W / N", "wireframe / normals"},
       {"D", "dual quaternion / linear blend skinning"},
+      {"G / S", "ground grid / shadow on the ground"},
+      {"M", "next debug view (base colour, normals, ...)"},
       {"C", "look through the file's cameras (a drag: orbit again)"},
       {"P", "screenshot (glskin_view_NNNN.png)"},
       {"V", "vsync on / off"},

@@ -2,7 +2,9 @@
 // last frame and the messages. The app loop owns it; the panel and the key bindings edit it.
 #pragma once
 
+#include "gpu/shading_options.hpp"
 #include "gpu/skinning.hpp"
+#include "viewer/material_info.hpp"
 
 #include <glm/glm.hpp>
 
@@ -32,6 +34,15 @@ struct ViewState {
   int file_camera = -1;     // the model's glTF camera the view looks through (C, the panel), -1 = orbit
   int selected_joint = -1;  // index into Model::joint_nodes
   bool vsync = true;
+  // The ground under the model (G) and the main directional light's shadow on it (S).
+  bool show_ground = true;
+  bool show_shadow = true;
+  // Lights, exposure, tone mapping and the debug view (M cycles it; the panel edits all of it).
+  gpu::ShadingOptions shading;
+  // The primitive a left click hit (CPU ray test on the skinned mesh) and its material, as the panel
+  // shows it (refreshed every frame: animated materials change).
+  PickedPrimitive picked;
+  std::vector<std::string> material_lines;
   // Blend mode: every clip at once, weighted (viewer::BlendMixer); one weight per clip of the file.
   bool blend = false;
   std::vector<float> blend_weights;

@@ -5,6 +5,7 @@
 #include "anim/ik/ik.hpp"
 #include "gpu/debug_lines.hpp"
 #include "gpu/gl_api.hpp"
+#include "gpu/ground.hpp"
 #include "gpu/renderer.hpp"
 #include "image/png_io.hpp"
 #include "scene/hierarchy.hpp"
@@ -13,11 +14,13 @@
 #include "viewer/demo_view.hpp"
 #include "viewer/glfw_window.hpp"
 #include "viewer/joint_names.hpp"
+#include "viewer/material_info.hpp"
 #include "viewer/model_state.hpp"
 #include "viewer/normals_overlay.hpp"
 #include "viewer/orbit_camera.hpp"
 #include "viewer/panel.hpp"
 #include "viewer/playback.hpp"
+#include "viewer/primitive_pick.hpp"
 #include "viewer/screenshot.hpp"
 #include "viewer/skeleton_overlay.hpp"
 #include "viewer/view_state.hpp"
@@ -84,6 +87,9 @@ class App {
   void handle_keys();
   void press_scripted_keys();
   void handle_mouse();
+  // A click at framebuffer pixel (x, y) of the view: the nearest joint and the primitive under it.
+  void pick_at(float x, float y);
+  void refresh_material_lines();
   void draw_frame();
   const anim::Pose& evaluate_pose();
   bool ik_active() const { return state_.ik.enabled && ik_ready_ && model_.asset; }
@@ -98,6 +104,11 @@ class App {
   std::unique_ptr<gpu::Renderer> renderer_;
   std::unique_ptr<gpu::DebugLines> skeleton_lines_;  // drawn on top of everything
   std::unique_ptr<gpu::DebugLines> normal_lines_;    // depth-tested against the mesh
+  std::unique_ptr<gpu::Ground> ground_;              // grid and shadow under the model
+  gpu::GroundOptions ground_place_;                  // where: set when the model is framed
+  // This frame's KHR_animation_pointer values (materials, lights, cameras, visibility); null before
+  // the first frame of a model.
+  const anim::AnimatedValues* animated_ = nullptr;
   NormalsOverlay normals_;
   std::unique_ptr<DemoView> demo_;
   bool demo_active_ = false;  // a lecture demo is on show (until a model is opened)
@@ -146,6 +157,7 @@ App::~App() {
   }
   // GL objects go before the context does.
   demo_.reset();
+  ground_.reset();
   normal_lines_.reset();
   skeleton_lines_.reset();
   renderer_.reset();
@@ -190,6 +202,10 @@ int App::open() {
   renderer_ = std::make_unique<gpu::Renderer>(gl_);
   skeleton_lines_ = std::make_unique<gpu::DebugLines>(gl_);
   normal_lines_ = std::make_unique<gpu::DebugLines>(gl_);
+  ground_ = std::make_unique<gpu::Ground>(gl_);
+  state_.shading = options_.shading;
+  state_.show_ground = options_.ground >= 0 ? options_.ground == 1 : !options_.no_ui;
+  state_.show_shadow = options_.shadow >= 0 ? options_.shadow == 1 : !options_.no_ui;
   demo_ = std::make_unique<DemoView>(gl_, *renderer_);
 
   GLFWwindow* w = window_->handle();
@@ -246,6 +262,9 @@ bool App::load(const std::string& path, const std::string& animation_text) {
   state_.error.clear();
   state_.path_field = path;
   state_.selected_joint = -1;
+  state_.picked = PickedPrimitive{};
+  state_.material_lines.clear();
+  animated_ = nullptr;
   state_.file_camera = -1;
   state_.ik = ViewState::Ik{};
   ik_ready_ = false;
@@ -333,7 +352,11 @@ gpu::Camera App::view_camera() {
   if (file_camera_node_ < 0 || static_cast<size_t>(file_camera_node_) >= pose_->world.size() ||
       static_cast<size_t>(state_.file_camera) >= model_.asset->cameras.size())
     return camera_.camera();
-  return gpu::camera_from_gltf(model_.asset->cameras[static_cast<size_t>(state_.file_camera)],
+  // The camera's animated lens (KHR_animation_pointer: yfov, znear, ...), as render_frames uses it.
+  const auto& cameras = animated_ && animated_->cameras.size() == model_.asset->cameras.size()
+                            ? animated_->cameras
+                            : model_.asset->cameras;
+  return gpu::camera_from_gltf(cameras[static_cast<size_t>(state_.file_camera)],
                                pose_->world[static_cast<size_t>(file_camera_node_)]);
 }
 
@@ -370,6 +393,7 @@ void App::frame_all() {
     any = model_bounds(model_, animation, lo, hi);
   }
   if (!any) lo = hi = glm::vec3(0.0f);
+  ground_place_ = gpu::ground_for_bounds(lo, hi);  // the plane at the lowest point of what is framed
   camera_.frame(lo, hi, height_ > 0 ? static_cast<float>(view_width_) / height_ : 1.0f);
   model_radius_ = std::max(0.5f * glm::length(hi - lo), 1e-3f);
   camera_touched_ = false;
@@ -423,6 +447,18 @@ void App::handle_keys() {
       case GLFW_KEY_C:
         next_file_camera();
         break;
+      case GLFW_KEY_G:
+        state_.show_ground = !state_.show_ground;
+        break;
+      case GLFW_KEY_S:
+        state_.show_shadow = !state_.show_shadow;
+        break;
+      case GLFW_KEY_M: {  // the next debug view (none, base colour, ..., alpha, none)
+        const int next = static_cast<int>(state_.shading.debug_view) + 1;
+        state_.shading.debug_view =
+            static_cast<gpu::DebugView>(next > static_cast<int>(gpu::DebugView::Alpha) ? 0 : next);
+        break;
+      }
       case GLFW_KEY_D:
         state_.skinning = state_.skinning == gpu::Skinning::Dqs ? gpu::Skinning::Lbs : gpu::Skinning::Dqs;
         break;
@@ -498,11 +534,7 @@ void App::handle_mouse() {
       glfwGetWindowSize(w, &ww, &wh);
       const float sx = static_cast<float>(width_) / std::max(ww, 1),
                   sy = static_cast<float>(height_) / std::max(wh, 1);
-      const gpu::Camera camera = view_camera();
-      const glm::mat4 vp =
-          camera.projection(static_cast<float>(view_width_) / std::max(height_, 1)) * camera.view();
-      state_.selected_joint = pick_joint(model_, *pose_, vp, view_width_, height_, static_cast<float>(x) * sx,
-                                         static_cast<float>(y) * sy, kPickPixels);
+      pick_at(static_cast<float>(x) * sx, static_cast<float>(y) * sy);
     }
     drag_button_ = -1;
     ik_dragging_ = false;
@@ -531,6 +563,28 @@ void App::handle_mouse() {
     camera_.orbit(static_cast<float>(-dx) * kOrbitRadiansPerPixel,
                   static_cast<float>(dy) * kOrbitRadiansPerPixel);
   camera_touched_ = true;
+}
+
+void App::pick_at(float x, float y) {
+  if (!model_.asset || !pose_) return;
+  const gpu::Camera camera = view_camera();
+  const glm::mat4 vp =
+      camera.projection(static_cast<float>(view_width_) / std::max(height_, 1)) * camera.view();
+  state_.selected_joint = pick_joint(model_, *pose_, vp, view_width_, height_, x, y, kPickPixels);
+  state_.picked = pick_primitive(*model_.asset, model_.scene, *pose_, state_.skinning, vp, view_width_,
+                                 height_, x, y, animated_ ? &animated_->visible : nullptr);
+  refresh_material_lines();
+}
+
+void App::refresh_material_lines() {
+  if (!model_.asset || state_.picked.node < 0) {
+    state_.material_lines.clear();
+    return;
+  }
+  const auto& materials = animated_ && animated_->materials.size() == model_.asset->materials.size()
+                              ? animated_->materials
+                              : model_.asset->materials;
+  state_.material_lines = material_lines(*model_.asset, materials, state_.picked);
 }
 
 bool App::write_screenshot(const std::string& path) {
@@ -564,6 +618,7 @@ void App::draw_frame() {
   render_options.height = height_;
   render_options.background = options_.background;
   render_options.skinning = state_.skinning;
+  render_options.shading = state_.shading;
   const float aspect = static_cast<float>(view_width_) / height_;
   gpu::Framebuffer& fb = renderer_->framebuffer();
 
@@ -573,21 +628,32 @@ void App::draw_frame() {
     using Clock = std::chrono::steady_clock;
     const auto t0 = Clock::now();
     pose_ = &evaluate_pose();
-    // KHR_node_visibility (animated by the clip's pointers): hidden nodes' meshes are not drawn.
-    if (model_.pointers)
-      render_options.visible =
-          &model_.pointers->evaluate(playback_.evaluated_animation(), playback_.time()).visible;
+    // KHR_animation_pointer, as render_frames applies it: node visibility (hidden nodes' meshes are not
+    // drawn), material factors and texture transforms, the file's lights and (view_camera) its cameras.
+    if (model_.pointers) {
+      animated_ = &model_.pointers->evaluate(playback_.evaluated_animation(), playback_.time());
+      render_options.visible = &animated_->visible;
+      render_options.materials = &animated_->materials;
+      render_options.lights = &animated_->lights;
+    }
     state_.stats.evaluate_us = std::chrono::duration<double, std::micro>(Clock::now() - t0).count();
 
+    gpu::GroundOptions ground = ground_place_;
+    ground.grid = state_.show_ground;
+    ground.shadow = state_.show_shadow;
+    // The shadow pass draws the model from the light into the renderer's framebuffer: before the view.
+    std::string error =
+        ground_->render_shadow_map(*renderer_, *model_.asset, model_.scene, *pose_, render_options, ground);
     // Wireframe is a raster state around the mesh draw; Renderer clears with glClear, which
     // polygon mode does not touch.
     if (state_.wireframe) gl_.PolygonMode(GL_FRONT_AND_BACK, GL_LINE);
-    std::string error = renderer_->draw(*model_.asset, model_.scene, *pose_, view_camera(), render_options);
-    if (state_.wireframe) gl_.PolygonMode(GL_FRONT_AND_BACK, GL_FILL);
-    if (!error.empty()) state_.error = error;
-
     const gpu::Camera camera = view_camera();
+    if (error.empty()) error = renderer_->draw(*model_.asset, model_.scene, *pose_, camera, render_options);
+    if (state_.wireframe) gl_.PolygonMode(GL_FRONT_AND_BACK, GL_FILL);
     const glm::mat4 vp = camera.projection(aspect) * camera.view();
+    if (error.empty()) error = ground_->draw(vp, ground);
+    if (!error.empty()) state_.error = error;
+    if (state_.picked.node >= 0) refresh_material_lines();
     if (state_.show_normals) {
       normal_lines_->clear();
       normals_.add(*model_.asset, model_.scene, *pose_, state_.skinning, state_.normal_length * model_radius_,
@@ -737,6 +803,14 @@ int App::run() {
     handle_keys();
     handle_mouse();
     draw_frame();
+    if (frame == 0 && options_.pick.size() == 2 && model_.asset) {
+      // --pick: a click at that pixel of the first frame; the Material section's lines on stdout.
+      pick_at(options_.pick[0], options_.pick[1]);
+      if (state_.picked.node < 0)
+        std::printf("picked: nothing at %g,%g\n", options_.pick[0], options_.pick[1]);
+      for (const std::string& line : state_.material_lines) std::printf("picked: %s\n", line.c_str());
+      std::fflush(stdout);
+    }
 
     if (!options_.no_ui) {
       const DemoInfo demo_info{demo_->name(), demo_->summary(), &demo_->legend(), demo_->duration()};

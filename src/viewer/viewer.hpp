@@ -1,6 +1,7 @@
 // `glskin view`: the interactive window. cmd_view.cpp parses the command line into ViewerOptions.
 #pragma once
 
+#include "gpu/shading_options.hpp"
 #include "gpu/skinning.hpp"
 
 #include <cstdint>
@@ -18,6 +19,10 @@ struct ViewerOptions {
   int width = 1280, height = 800;
   uint32_t background = 0x30343c;
   gpu::Skinning skinning = gpu::Skinning::Lbs;  // at the start (D and the panel switch it)
+  gpu::ShadingOptions
+      shading;  // lights, exposure, tone mapping, debug view at the start (as render's options)
+  int ground = -1,
+      shadow = -1;  // the ground grid and its shadow at the start: 1 on, 0 off, -1 on unless --no-ui
   int camera = -1;  // >= 0: start looking through the file's camera N (C and the panel switch it)
   // Scripting, for tests and batch pictures:
   std::optional<float> time;  // paused at this time (seconds), as `glskin render --time`
@@ -25,6 +30,8 @@ struct ViewerOptions {
   std::string screenshot;     // write the last frame's back buffer here (before the swap)
   std::string then_open;      // after the first frame, open this file as if it had been dropped
   std::string keys;           // after the first frame, press these keys (see App::press_scripted_keys)
+  std::vector<float>
+      pick;  // X,Y: after the first frame, click there (view pixels) and print the picked material
   int then_width = 0, then_height = 0;  // > 0: after the first frame, resize the window to this
   bool no_ui = false;                   // no panel, no help: the picture `render` makes
   bool quiet = false;
