@@ -2,6 +2,7 @@
 
 #include "app/interrupt.hpp"
 #include "gpu/depth_readback.hpp"
+#include "gpu/ground.hpp"
 #include "image/premultiplied.hpp"
 
 #include <chrono>
@@ -82,6 +83,8 @@ std::string render_frames(HeadlessSession& session, const scene::Asset& asset, R
   std::unique_ptr<gpu::DepthReadback> depth_reader;
   if (want_depth) depth_reader = std::make_unique<gpu::DepthReadback>(session.gl());
   std::vector<float> depth;
+  std::unique_ptr<gpu::Ground> ground;
+  if (plan.ground) ground = std::make_unique<gpu::Ground>(session.gl());
   const int total = static_cast<int>(plan.frames.size());
   for (int n = 0; n < total; ++n) {
     const int index = plan.frames[static_cast<size_t>(n)];
@@ -102,6 +105,11 @@ std::string render_frames(HeadlessSession& session, const scene::Asset& asset, R
     stats.evaluate_s += seconds_since(t);
     if (plan.crowd) {
       if (std::string e = plan.crowd->draw(session.renderer(), camera, plan.render); !e.empty()) return e;
+    } else if (ground) {  // --ground on: the shadow pass, the model, the ground
+      if (std::string e = ground->draw_frame(session.renderer(), asset, plan.scene, *pose, camera,
+                                             plan.render, *plan.ground);
+          !e.empty())
+        return e;
     } else if (std::string e = session.renderer().draw(asset, plan.scene, *pose, camera, plan.render);
                !e.empty()) {
       return e;

@@ -63,6 +63,9 @@ CommandSpec make_spec() {
           {"crowd-spacing", "S", "grid step of the crowd (default 1.5 x the model's width)"},
           {"crowd-animations", "all|first", "crowd instances cycle through all animations (default: first)"},
           {"threads", "N", "threads evaluating the crowd (default: all cores)"},
+          {"ground", "on|off",
+           "a grid at the model's lowest point (over the clip) and the main directional light's shadow on "
+           "it, as the viewer's (default off)"},
       },
       1,
       1};
@@ -110,6 +113,11 @@ std::string parse_render_job(const ParsedArgs& opt, bool read_environment, Rende
   if (std::string e = parse_shading_cli(opt, job.render); !e.empty()) return e;
   if (auto k = opt.value("skinning"); k && !gpu::parse_skinning(*k, job.render.skinning))
     return "--skinning " + *k + ": expected lbs or dqs";
+  if (auto g = opt.value("ground")) {
+    if (*g != "on" && *g != "off") return "--ground " + *g + ": expected on or off";
+    job.ground = *g == "on";
+    if (job.ground && opt.has("crowd")) return "--ground draws under one model, not a --crowd";
+  }
 
   job.crowd_mode = opt.has("crowd");
   for (const char* name : {"crowd", "crowd-spacing", "crowd-animations", "threads"})

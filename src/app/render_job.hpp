@@ -50,6 +50,7 @@ struct RenderJob {
 
   bool quiet = false;
   bool timings = false;  // print the per-stage cost of a frame
+  bool ground = false;   // --ground on: grid and shadow under the model (gpu::Ground)
 
   // Every option as given: PoseSource reads the blend and IK ones from it.
   ParsedArgs options;

@@ -1,6 +1,7 @@
 #include "app/render_plan.hpp"
 
 #include "app/model_options.hpp"
+#include "skin/bounds.hpp"
 #include "video/video_format.hpp"
 
 #include <algorithm>
@@ -59,6 +60,12 @@ std::string make_render_plan(const RenderJob& job, const scene::Asset& asset, Re
                                     static_cast<float>(plan.render.width) / height, plan.camera);
              !e.empty()) {
     return e;
+  }
+  if (job.ground) {
+    // As the viewer frames a clip (viewer::model_bounds): 64 samples of the animation on show.
+    glm::vec3 lo(0.0f), hi(0.0f);
+    if (!skin::animated_bounds(asset, plan.scene, plan.animation, 64, lo, hi)) lo = hi = glm::vec3(0.0f);
+    plan.ground = std::make_unique<gpu::GroundOptions>(gpu::ground_for_bounds(lo, hi));
   }
   if (!job.video.empty()) {
     video::Format format;

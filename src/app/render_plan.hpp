@@ -9,6 +9,7 @@
 #include "app/pose_source.hpp"
 #include "app/render_job.hpp"
 #include "gpu/camera.hpp"
+#include "gpu/ground.hpp"
 #include "gpu/renderer.hpp"
 #include "scene/asset.hpp"
 
@@ -32,6 +33,8 @@ struct RenderPlan {
   // KHR_animation_pointer values (file cameras here; materials and lights for the renderer) and node
   // visibility, sampled per frame.
   std::unique_ptr<anim::PointerEvaluator> pointer_values;
+  // --ground on: where the ground lies (the bounds over the clip, as the viewer places it); null = none.
+  std::unique_ptr<gpu::GroundOptions> ground;
 };
 
 // Resolves `job` against `asset` (loaded from job.model). Prints a warning about a file camera's aspect
