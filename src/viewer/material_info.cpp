@@ -36,7 +36,9 @@ std::string texture_line(const scene::Asset& asset, const char* slot, const scen
     const int i = asset.textures[static_cast<size_t>(ref.texture)].image;
     if (i >= 0 && static_cast<size_t>(i) < asset.images.size()) {
       const std::string& uri = asset.images[static_cast<size_t>(i)].uri;
-      image = uri.empty() ? format(" (image %d)", i) : format(" (image %d '%s')", i, uri.c_str());
+      // A data: URI is the image itself, not a name worth a line.
+      image = uri.empty() || uri.rfind("data:", 0) == 0 ? format(" (image %d, embedded)", i)
+                                                        : format(" (image %d '%s')", i, uri.c_str());
     }
   }
   const int texcoord = ref.transform.texcoord >= 0 ? ref.transform.texcoord : ref.texcoord;

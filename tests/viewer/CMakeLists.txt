@@ -77,6 +77,35 @@ if(Python3_FOUND)
             ${VIEWER_OUT}/joint_names)
   set_tests_properties(viewer_joint_names_key PROPERTIES TIMEOUT 120 LABELS viewer)
 endif()
+# The ground (G) and its shadow (S): --ground/--shadow from the start and the keys equal render --ground on; the grid
+# lines and the shadow land where ground_check.py computes them from the camera, the clip's bounds and the light.
+viewer_test(ground_matches_render scripted ${GLSKIN_BIN} ${VIEWER_OUT} ground ${TENTACLE} 300x240 0.7
+            --ground on --shadow on --light 1,1,0.3 -- --ground on --light 1,1,0.3)
+viewer_test(key_g_s_ground_and_shadow keys ${GLSKIN_BIN} ${VIEWER_OUT} ${TENTACLE} 256x256 0.7 GS 0.7 --ground on)
+# Debug views: M steps through the panel combo's list (none, base-color, normal-geometry, ...); --debug-view and the
+# other shading options from the start are render's.
+viewer_test(key_m_debug_view keys ${GLSKIN_BIN} ${VIEWER_OUT} ${TENTACLE} 256x256 0.7 MM 0.7 --debug-view normal-geometry)
+viewer_test(debug_view_matches_render scripted ${GLSKIN_BIN} ${VIEWER_OUT} debug_roughness
+            ${CMAKE_SOURCE_DIR}/assets/pbr/spheres.gltf 256x256 0 --debug-view roughness -- --debug-view roughness)
+viewer_test(shading_options_match_render scripted ${GLSKIN_BIN} ${VIEWER_OUT} shading
+            ${CMAKE_SOURCE_DIR}/assets/pbr/spheres.gltf 256x256 0 --light -1,0.5,1,4 --ambient 0.2 --exposure 0.5
+            --tone-mapping pbr-neutral -- --light -1,0.5,1,4 --ambient 0.2 --exposure 0.5 --tone-mapping pbr-neutral)
+# KHR_animation_pointer in the viewer: material factors, texture transforms, the spot light and (camera 0) the lens
+# animate as in render.
+set(POINTER_SCENE ${CMAKE_SOURCE_DIR}/tests/app/data/pointer_scene.gltf)
+viewer_test(animated_pointers_match_render match ${GLSKIN_BIN} ${VIEWER_OUT} ${POINTER_SCENE} 256x256 0.5)
+viewer_test(animated_camera_lens_matches_render scripted ${GLSKIN_BIN} ${VIEWER_OUT} pointer_camera ${POINTER_SCENE}
+            256x256 0.5 --camera 0 -- --camera 0)
+if(Python3_FOUND)
+  add_test(NAME viewer_ground_grid_and_shadow_positions
+    COMMAND ${XVFB} ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/ground_check.py ${GLSKIN_BIN} ${TENTACLE}
+            ${VIEWER_OUT}/ground)
+  add_test(NAME viewer_pick_shows_the_animated_material
+    COMMAND ${XVFB} ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/pick_check.py ${GLSKIN_BIN} ${POINTER_SCENE}
+            ${VIEWER_OUT}/pick)
+  set_tests_properties(viewer_ground_grid_and_shadow_positions viewer_pick_shows_the_animated_material
+                       PROPERTIES TIMEOUT 120 LABELS viewer)
+endif()
 if(TARGET glskin_demo)
   viewer_test(demo_matches_glskin_demo_rotation demo ${GLSKIN_BIN} ${VIEWER_OUT} rotation 400x300 1.3)
   viewer_test(demo_matches_glskin_demo_curves demo ${GLSKIN_BIN} ${VIEWER_OUT} curves 333x211 -)
