@@ -1,9 +1,12 @@
 // The viewer's logic without a window: orbit camera, playback clock, screenshot names, joint picking
-// and the model's derived counts.
+// and the model's derived counts; primitive picking, the material text and where the ground goes.
+#include "gpu/ground.hpp"
 #include "viewer/blend_mixer.hpp"
+#include "viewer/material_info.hpp"
 #include "viewer/model_state.hpp"
 #include "viewer/orbit_camera.hpp"
 #include "viewer/playback.hpp"
+#include "viewer/primitive_pick.hpp"
 #include "viewer/screenshot.hpp"
 #include "viewer/skeleton_overlay.hpp"
 
@@ -201,6 +204,125 @@ TEST(ViewerBlend, OneClipAtFullWeightIsThatClipAndZeroIsRest) {
   const anim::Pose& rest = reference.evaluate(-1, 0.0f);
   const anim::Pose& zero = mixer.evaluate({0.0f, 0.0f}, 0.7f, *model.evaluator);
   for (size_t s = 0; s < rest.palettes.size(); ++s) EXPECT_EQ(zero.palettes[s], rest.palettes[s]);
+}
+
+// Two unit quads facing +Z, one at z = 0 (node 0) and one at z = 1 (node 1) shifted right by 0.5: seen from
+// +Z through an orthographic identity view, the nearer (z = 1) wins where they overlap.
+scene::Asset two_quads() {
+  scene::Asset asset;
+  scene::Mesh mesh;
+  scene::Primitive p;
+  p.positions = {{-0.5f, -0.5f, 0.0f}, {0.5f, -0.5f, 0.0f}, {0.5f, 0.5f, 0.0f}, {-0.5f, 0.5f, 0.0f}};
+  p.indices = {0, 1, 2, 0, 2, 3};
+  p.material = 0;
+  mesh.primitives.push_back(p);
+  asset.meshes.push_back(mesh);
+  scene::Node a, b;
+  a.mesh = b.mesh = 0;
+  b.rest.translation = glm::vec3(0.5f, 0.0f, 1.0f);
+  asset.nodes = {a, b};
+  asset.scenes.push_back(scene::Scene{"", {0, 1}});
+  scene::Material m;
+  m.name = "red";
+  m.base_color_factor = glm::vec4(1.0f, 0.0f, 0.0f, 0.5f);
+  m.alpha_mode = scene::AlphaMode::Blend;
+  m.unlit = true;
+  asset.materials.push_back(m);
+  return asset;
+}
+
+anim::Pose pose_of(const scene::Asset& asset) {
+  anim::Pose pose;
+  for (const scene::Node& n : asset.nodes)
+    pose.world.push_back(glm::translate(glm::mat4(1.0f), n.rest.translation));
+  pose.palettes.resize(0);
+  pose.morph_weights.resize(asset.nodes.size());
+  return pose;
+}
+
+// Looking down -Z at x, y in [-1, 1] (100 x 100 pixels: pixel 50 is x = 0): depth = -z / 10.
+const glm::mat4 kView = glm::ortho(-1.0f, 1.0f, -1.0f, 1.0f, -10.0f, 10.0f);
+
+TEST(ViewerPrimitivePick, NearestTriangleUnderTheCursorWins) {
+  const scene::Asset asset = two_quads();
+  const anim::Pose pose = pose_of(asset);
+  // x = -0.3 (pixel 35): only the quad at z = 0 (node 0) covers it.
+  PickedPrimitive p =
+      pick_primitive(asset, 0, pose, gpu::Skinning::Lbs, kView, 100, 100, 35.0f, 50.0f, nullptr);
+  EXPECT_EQ(p.node, 0);
+  EXPECT_EQ(p.primitive, 0);
+  // x = 0.3 (pixel 65): both; node 1 is nearer the eye (z = 1).
+  p = pick_primitive(asset, 0, pose, gpu::Skinning::Lbs, kView, 100, 100, 65.0f, 50.0f, nullptr);
+  EXPECT_EQ(p.node, 1);
+  EXPECT_NEAR(p.depth, -0.1f, 1e-6f);
+  // x = 0.9 (pixel 95): only node 1 (x in [0, 1]); hidden by KHR_node_visibility, nothing.
+  p = pick_primitive(asset, 0, pose, gpu::Skinning::Lbs, kView, 100, 100, 95.0f, 50.0f, nullptr);
+  EXPECT_EQ(p.node, 1);
+  const std::vector<uint8_t> visible = {1, 0};
+  p = pick_primitive(asset, 0, pose, gpu::Skinning::Lbs, kView, 100, 100, 95.0f, 50.0f, &visible);
+  EXPECT_EQ(p.node, -1);
+  // y = 0.7 (pixel row 15): above both quads.
+  p = pick_primitive(asset, 0, pose, gpu::Skinning::Lbs, kView, 100, 100, 40.0f, 15.0f, nullptr);
+  EXPECT_EQ(p.node, -1);
+}
+
+TEST(ViewerMaterialLines, FactorsAlphaModeAndExtensions) {
+  scene::Asset asset = two_quads();
+  asset.materials[0].base_color.texture = 0;
+  asset.materials[0].base_color.texcoord = 1;
+  asset.textures.push_back(scene::Texture{});
+  asset.textures[0].image = 0;
+  asset.images.push_back(scene::Image{"skin.png", 1, 1, {}});
+  const std::vector<std::string> lines =
+      material_lines(asset, asset.materials, PickedPrimitive{1, 0, 0, 0.0f});
+  ASSERT_EQ(lines.size(), 12u);
+  EXPECT_EQ(lines[0], "node 1, mesh 0, primitive 0");
+  EXPECT_EQ(lines[1], "material 0 'red'");
+  EXPECT_EQ(lines[2], "baseColorFactor 1 0 0 0.5");
+  EXPECT_EQ(lines[5], "baseColorTexture: texture 0 (image 0 'skin.png'), TEXCOORD_1");
+  EXPECT_EQ(lines[6], "metallicRoughnessTexture: none");
+  EXPECT_EQ(lines[10], "alphaMode BLEND, single-sided");
+  EXPECT_EQ(lines[11], "extensions: KHR_materials_unlit");
+  // A primitive without a material: the glTF default material.
+  asset.meshes[0].primitives[0].material = -1;
+  const std::vector<std::string> none =
+      material_lines(asset, asset.materials, PickedPrimitive{0, 0, 0, 0.0f});
+  ASSERT_GE(none.size(), 4u);
+  EXPECT_EQ(none[1], "material: none (the glTF default material)");
+  EXPECT_EQ(none[3], "metallicFactor 1  roughnessFactor 1");
+  EXPECT_TRUE(material_lines(asset, asset.materials, PickedPrimitive{}).empty());
+}
+
+TEST(ViewerGround, PlacementAndGridStep) {
+  // Bounds (-1, -0.2, -1)..(1, 3.8, 1): the plane at the lowest point, radius = half the diagonal.
+  const gpu::GroundOptions g =
+      gpu::ground_for_bounds(glm::vec3(-1.0f, -0.2f, -1.0f), glm::vec3(1.0f, 3.8f, 1.0f));
+  EXPECT_FLOAT_EQ(g.height, -0.2f);
+  EXPECT_FLOAT_EQ(g.radius, 0.5f * std::sqrt(4.0f + 16.0f + 4.0f));
+  EXPECT_EQ(g.center, glm::vec3(0.0f, 1.8f, 0.0f));
+  // The 1-2-5 step at or below radius / 4.
+  EXPECT_FLOAT_EQ(gpu::grid_spacing(2.78f), 0.5f);   // 0.695
+  EXPECT_FLOAT_EQ(gpu::grid_spacing(1.0f), 0.2f);    // 0.25
+  EXPECT_FLOAT_EQ(gpu::grid_spacing(40.0f), 10.0f);  // 10
+  EXPECT_FLOAT_EQ(gpu::grid_spacing(0.3f), 0.05f);   // 0.075
+  EXPECT_FLOAT_EQ(gpu::ground_extent(1.0f), 4.0f);
+}
+
+TEST(ViewerGround, MainLightIsTheBrightestDirectionalOne) {
+  const scene::Asset asset = two_quads();
+  const anim::Pose pose = pose_of(asset);
+  gpu::RenderOptions options;
+  options.shading.lights.push_back(gpu::PunctualLight{scene::LightType::Directional, glm::vec3(1.0f), 9.0f,
+                                                      glm::vec3(0.0f), glm::vec3(0.0f, -2.0f, 0.0f)});
+  options.shading.lights.push_back(gpu::PunctualLight{scene::LightType::Point, glm::vec3(1.0f), 99.0f});
+  EXPECT_EQ(gpu::main_light_direction(asset, {0, 1}, pose, options), glm::vec3(0.0f, -1.0f, 0.0f));
+  options.shading.lights.clear();  // no light: straight down
+  EXPECT_EQ(gpu::main_light_direction(asset, {0, 1}, pose, options), glm::vec3(0.0f, -1.0f, 0.0f));
+  options.shading.lights.push_back(gpu::PunctualLight{scene::LightType::Directional, glm::vec3(1.0f), 1.0f,
+                                                      glm::vec3(0.0f), glm::vec3(3.0f, 0.0f, -4.0f)});
+  const glm::vec3 d = gpu::main_light_direction(asset, {0, 1}, pose, options);
+  EXPECT_NEAR(d.x, 0.6f, 1e-6f);
+  EXPECT_NEAR(d.z, -0.8f, 1e-6f);
 }
 
 }  // namespace
