@@ -243,7 +243,7 @@ const std::vector<std::string>& debug_view_labels() {
 
 // Ground and shadow, the debug view, the key light, ambient, exposure and tone mapping: what `render`
 // takes as --ground, --debug-view, --light, --ambient, --exposure and --tone-mapping.
-void shading_section(ViewState& state) {
+void shading_section(ViewState& state, const Model& model) {
   gpu::ShadingOptions& shading = state.shading;
   ImGui::Checkbox("ground grid (G)", &state.show_ground);
   ImGui::SameLine();
@@ -273,6 +273,8 @@ void shading_section(ViewState& state) {
       key.direction = -glm::normalize(towards);
     ImGui::SetNextItemWidth(-90.0f);
     ImGui::SliderFloat("intensity", &key.intensity, 0.0f, 10.0f, "%.2f lx");
+    if (shading.default_key_light && shading.file_lights && model.asset && !model.asset->lights.empty())
+      ImGui::TextDisabled("the file's lights replace this default key light");
   }
   ImGui::SetNextItemWidth(-90.0f);
   ImGui::SliderFloat("ambient", &shading.ambient, 0.0f, 3.0f, "%.2f");
@@ -376,7 +378,7 @@ void draw_panel(ViewState& state, const Model& model, Playback& playback, const 
     if (ImGui::CollapsingHeader("IK", state.ik.enabled ? ImGuiTreeNodeFlags_DefaultOpen : 0))
       ik_section(state, model, actions);
     if (ImGui::CollapsingHeader("Display", ImGuiTreeNodeFlags_DefaultOpen)) display_section(state, model);
-    if (ImGui::CollapsingHeader("Shading", ImGuiTreeNodeFlags_DefaultOpen)) shading_section(state);
+    if (ImGui::CollapsingHeader("Shading", ImGuiTreeNodeFlags_DefaultOpen)) shading_section(state, model);
     if (ImGui::CollapsingHeader("Material", ImGuiTreeNodeFlags_DefaultOpen)) material_section(state);
     if (ImGui::CollapsingHeader("Joint", ImGuiTreeNodeFlags_DefaultOpen)) joint_section(state, model, pose);
   }

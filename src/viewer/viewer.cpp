@@ -653,7 +653,8 @@ void App::draw_frame() {
     const glm::mat4 vp = camera.projection(aspect) * camera.view();
     if (error.empty()) error = ground_->draw(vp, ground);
     if (!error.empty()) state_.error = error;
-    if (state_.picked.node >= 0) refresh_material_lines();
+    // Animated materials change the text; only a panel on show needs it (it allocates).
+    if (state_.picked.node >= 0 && state_.show_panel && !options_.no_ui) refresh_material_lines();
     if (state_.show_normals) {
       normal_lines_->clear();
       normals_.add(*model_.asset, model_.scene, *pose_, state_.skinning, state_.normal_length * model_radius_,

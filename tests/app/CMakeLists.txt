@@ -82,6 +82,12 @@ set(failure_cases
   "bad_tone_mapping|--tone-mapping filmic: expected none, pbr-neutral or aces|render^${TENTACLE}^--tone-mapping^filmic"
   "bad_debug_view|--debug-view depth: expected none|render^${TENTACLE}^--debug-view^depth"
   "bad_background|expected a hex colour RRGGBB or transparent|render^${TENTACLE}^--background^clear"
+  "bad_ground|--ground yes: expected on or off|render^${TENTACLE}^--ground^yes"
+  "ground_with_crowd|--ground draws under one model, not a --crowd|render^${TENTACLE}^--ground^on^--crowd^4"
+  "view_bad_ground|--ground maybe: expected on or off|view^${TENTACLE}^--ground^maybe"
+  "view_bad_shadow|--shadow 1: expected on or off|view^${TENTACLE}^--shadow^1"
+  "view_bad_pick|--pick 3: expected pixel coordinates X,Y|view^${TENTACLE}^--pick^3"
+  "view_bad_debug_view|--debug-view foo: expected none|view^${TENTACLE}^--debug-view^foo"
 )
 add_failure_cases(${failure_cases})
 
