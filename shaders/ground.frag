@@ -11,7 +11,7 @@ uniform float u_spacing;  // world units between minor lines; every 5th line is 
 uniform bool u_grid;
 uniform bool u_shadow;
 uniform mat4 u_light_view_projection;  // world -> the shadow map's clip space (orthographic)
-uniform sampler2D u_shadow_map;        // depth in [0, 1] of the model seen from the light
+uniform sampler2DShadow u_shadow_map;  // depth in [0, 1] of the model seen from the light, compared by the sampler
 uniform vec2 u_shadow_texel;           // 1 / the shadow map's size
 uniform float u_shadow_bias;           // depth units: where the feet touch the plane, no acne
 
@@ -24,19 +24,19 @@ float line_coverage(vec2 p) {
   return 1.0 - min(min(distance.x, distance.y), 1.0);
 }
 
-// The fraction of a 3x3 neighbourhood of shadow-map texels that sees the model in front of this
-// point (percentage-closer filtering: soft edges instead of texel stairs).
+// The fraction of the shadow map around this point that sees the model in front of it: percentage-closer
+// filtering, four bilinear depth comparisons (each 2x2 texels, GL_LINEAR on a depth-compare texture) a
+// texel apart, so 4x4 texels soften the edge instead of texel stairs.
 float shadow_fraction() {
   vec4 clip = u_light_view_projection * vec4(v_world, 1.0);
   vec3 s = clip.xyz / clip.w * 0.5 + 0.5;
-  if (any(lessThan(s, vec3(0.0))) || any(greaterThan(s, vec3(1.0)))) return 0.0;
-  float shadowed = 0.0;
-  for (int y = -1; y <= 1; ++y)
-    for (int x = -1; x <= 1; ++x) {
-      float depth = texture(u_shadow_map, s.xy + vec2(x, y) * u_shadow_texel).r;
-      shadowed += depth < s.z - u_shadow_bias ? 1.0 : 0.0;
-    }
-  return shadowed / 9.0;
+  if (any(lessThan(s.xy, vec2(0.0))) || any(greaterThan(s.xy, vec2(1.0)))) return 0.0;
+  float reference = min(s.z, 1.0) - u_shadow_bias;  // past the far plane: behind everything drawn
+  float lit = 0.0;
+  for (int y = 0; y < 2; ++y)
+    for (int x = 0; x < 2; ++x)
+      lit += texture(u_shadow_map, vec3(s.xy + (vec2(x, y) - 0.5) * u_shadow_texel, reference));
+  return 1.0 - lit / 4.0;
 }
 
 void main() {
