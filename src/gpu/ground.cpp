@@ -134,7 +134,8 @@ std::string Ground::render_shadow_map(Renderer& renderer, const scene::Asset& as
       main_light_direction(asset, renderer.gpu_asset().scene_nodes(scene), pose, options), ground, aspect);
   // Only depth matters: the cheapest shading (a debug view) and no culling, so thin or open meshes
   // cast from either side.
-  RenderOptions pass = options;
+  RenderOptions& pass = pass_;
+  pass = options;  // copy-assigned into the member: the light list's storage is reused, no allocation
   pass.shading.debug_view = DebugView::Alpha;
   pass.cull_back_faces = false;
   pass.transparent_background = false;

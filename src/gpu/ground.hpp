@@ -79,6 +79,7 @@ class Ground {
   int shadow_width_ = 0, shadow_height_ = 0;
   bool shadow_valid_ = false;
   glm::mat4 light_view_projection_{1.0f};
+  RenderOptions pass_;  // the shadow pass's options, kept so that a frame allocates nothing
   struct Locations {
     GLint view_projection = -1, center = -1, height = -1, extent = -1, spacing = -1, grid = -1, shadow = -1,
           light_view_projection = -1, shadow_map = -1, shadow_texel = -1, shadow_bias = -1;

@@ -109,6 +109,7 @@ class App {
   // This frame's KHR_animation_pointer values (materials, lights, cameras, visibility); null before
   // the first frame of a model.
   const anim::AnimatedValues* animated_ = nullptr;
+  gpu::RenderOptions render_options_;  // draw_frame's, reused
   NormalsOverlay normals_;
   std::unique_ptr<DemoView> demo_;
   bool demo_active_ = false;  // a lecture demo is on show (until a model is opened)
@@ -613,7 +614,11 @@ void App::update_stats(double now) {
 }
 
 void App::draw_frame() {
-  gpu::RenderOptions render_options;
+  // A member, assigned field by field: its light list keeps its storage from frame to frame.
+  gpu::RenderOptions& render_options = render_options_;
+  render_options.visible = nullptr;
+  render_options.materials = nullptr;
+  render_options.lights = nullptr;
   render_options.width = view_width_;
   render_options.height = height_;
   render_options.background = options_.background;

@@ -7,6 +7,7 @@
 
 #include "../support/count_allocations.hpp"
 #include "gpu/debug_lines.hpp"
+#include "gpu/ground.hpp"
 #include "gpu/renderer.hpp"
 #include "gpu_test_util.hpp"
 
@@ -55,6 +56,37 @@ TEST(GpuNoAlloc, FramesAfterWarmUpAllocateNothing) {
   const size_t before_growth = g_allocations;
   for (int i = 0; i < 64; ++i) lines.add_point({0, 0, 0}, {1, 0, 0});
   EXPECT_GT(g_allocations - before_growth, 0u);
+}
+
+TEST(GpuNoAlloc, GroundFramesAfterWarmUpAllocateNothing) {
+  // The ground's shadow pass, the model and the grid (Ground::draw_frame), as `render --ground on` and the
+  // viewer draw each frame.
+  test::Gpu& g = test::gpu();
+  ASSERT_EQ(g.error, "");
+  const scene::Asset asset = test::two_joint_tube();
+  anim::Pose pose = test::bent_pose(asset, 10.0f);
+  const anim::Pose bent = pose;
+  const anim::Pose other = test::bent_pose(asset, 60.0f);
+  Renderer renderer(g.gl);
+  ASSERT_EQ(renderer.upload(asset), "");
+  Ground ground(g.gl);
+  RenderOptions options;
+  options.width = 80;
+  options.height = 60;
+  const GroundOptions place = ground_for_bounds({-1, 0, -0.3f}, {0.3f, 2, 0.3f});
+  const Camera camera = frame_bounds({-1, 0, -0.3f}, {0.3f, 2, 0.3f}, 80.0f / 60.0f);
+  std::vector<uint8_t> image;
+  auto frame = [&](int i) {
+    const anim::Pose& from = (i % 2 == 0) ? other : bent;
+    pose.world[2] = from.world[2];
+    pose.palettes[0][1] = from.palettes[0][1];
+    EXPECT_EQ(ground.draw_frame(renderer, asset, 0, pose, camera, options, place), "");
+    renderer.framebuffer().read_rgba(image);
+  };
+  for (int i = 0; i < 3; ++i) frame(i);
+  const size_t before = g_allocations;
+  for (int i = 0; i < 5; ++i) frame(i);
+  EXPECT_EQ(g_allocations - before, 0u);
 }
 
 }  // namespace
