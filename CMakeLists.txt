@@ -79,10 +79,16 @@ if(EXISTS ${CMAKE_SOURCE_DIR}/fuzz/CMakeLists.txt)
   add_subdirectory(fuzz)
 endif()
 
-# The public glTF samples beside the checkout (absent in a user's clone): tests that read them are
-# registered only when the folder exists, under the ctest label "samples".
-set(GLSKIN_SAMPLES_DIR "${CMAKE_SOURCE_DIR}/../shared/gltf-samples" CACHE PATH "glTF sample models")
-if(EXISTS "${GLSKIN_SAMPLES_DIR}/README.md")
+# The public glTF sample models (the Khronos glTF-Sample-Models layout: NAME/NAME.gltf, and a README.md),
+# which a clone does not have: the user names the folder, -DGLSKIN_SAMPLES_DIR=DIR or the environment
+# variable GLSKIN_SAMPLES_DIR when the build folder is first configured (CI's .ci/run sets it). Tests that
+# read them are registered only when it is set and holds the models, under the ctest label "samples";
+# scripts/fuzz and scripts/update-goldens read the same setting (scripts/samples-dir).
+set(GLSKIN_SAMPLES_DIR "" CACHE PATH "glTF sample models (default: the environment's GLSKIN_SAMPLES_DIR)")
+if(GLSKIN_SAMPLES_DIR STREQUAL "" AND NOT "$ENV{GLSKIN_SAMPLES_DIR}" STREQUAL "")
+  set_property(CACHE GLSKIN_SAMPLES_DIR PROPERTY VALUE "$ENV{GLSKIN_SAMPLES_DIR}")
+endif()
+if(NOT GLSKIN_SAMPLES_DIR STREQUAL "" AND EXISTS "${GLSKIN_SAMPLES_DIR}/README.md")
   set(GLSKIN_HAVE_SAMPLES ON)
 else()
   set(GLSKIN_HAVE_SAMPLES OFF)

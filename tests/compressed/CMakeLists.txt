@@ -1,7 +1,7 @@
 # Compressed glTF (issue 13): files made at test time by the real encoders (scripts/install-deps puts
 # gltfpack and glTF-Transform with Draco into .cache/encoders), checked against the uncompressed file
-# and against glTF-Transform's own decoding. Label `compressed`; the ones reading ../shared/gltf-samples
-# also `samples`. Each runs in a few seconds (an encoder's Node.js start is most of it).
+# and against glTF-Transform's own decoding. Label `compressed`; the ones reading the sample models
+# (GLSKIN_SAMPLES_DIR) also `samples`. Each runs in a few seconds (an encoder's Node.js start is most of it).
 find_package(Python3 COMPONENTS Interpreter)
 if(NOT Python3_FOUND OR NOT EXISTS ${CMAKE_SOURCE_DIR}/.cache/encoders/node_modules/.bin/gltfpack)
   message(STATUS "compressed-glTF tests skipped: run scripts/install-deps for the encoders")
