@@ -1,5 +1,6 @@
 #include "app/batch_runner.hpp"
 
+#include "app/commands.hpp"
 #include "app/interrupt.hpp"
 #include "app/model_options.hpp"
 #include "app/render_frames.hpp"
@@ -90,6 +91,20 @@ bool keep_missing(const RenderJob& job, const scene::Asset& asset, RenderPlan& p
   return true;
 }
 
+// Makes `loaded` hold `path` (loading it unless it already does: jobs come model by model).
+std::string load_once(Loaded& loaded, const std::string& path, bool quiet, const gltf::LoadOptions& load,
+                      JobResult& result) {
+  if (loaded.model == path) return {};
+  loaded.asset.reset();  // one model at a time
+  loaded.model.clear();
+  auto asset = std::make_unique<scene::Asset>();
+  result.loaded_model = true;
+  if (std::string e = load_model(path, *asset, quiet, load); !e.empty()) return e;
+  loaded.asset = std::move(asset);
+  loaded.model = path;
+  return {};
+}
+
 void run_render_job(const BatchJob& line, const BatchRunOptions& options, Loaded& loaded, JobResult& result) {
   ParsedArgs parsed;
   RenderJob job;
@@ -104,16 +119,9 @@ void run_render_job(const BatchJob& line, const BatchRunOptions& options, Loaded
   }
   job.overwrite = job.overwrite || options.overwrite;
   job.quiet = job.quiet || options.quiet;
-  if (loaded.model != job.model) {
-    loaded.asset.reset();  // one model at a time
-    loaded.model.clear();
-    auto asset = std::make_unique<scene::Asset>();
-    if (std::string e = load_model(job.model, *asset, job.quiet, job.load); !e.empty()) {
-      result.error = e;
-      return;
-    }
-    loaded.asset = std::move(asset);
-    loaded.model = job.model;
+  if (std::string e = load_once(loaded, job.model, job.quiet, job.load, result); !e.empty()) {
+    result.error = e;
+    return;
   }
   const scene::Asset& asset = *loaded.asset;
   RenderPlan plan;
@@ -163,7 +171,7 @@ void run_render_job(const BatchJob& line, const BatchRunOptions& options, Loaded
     result.status = stats.interrupted ? JobStatus::Interrupted : JobStatus::Ok;
 }
 
-void run_pose_job(const BatchJob& line, const BatchRunOptions& options, JobResult& result) {
+void run_pose_job(const BatchJob& line, const BatchRunOptions& options, Loaded& loaded, JobResult& result) {
   Args args = line.args;
   std::string output;
   for (size_t i = 0; i + 1 < args.size(); ++i)
@@ -178,8 +186,20 @@ void run_pose_job(const BatchJob& line, const BatchRunOptions& options, JobResul
     result.error = e;
     return;
   }
+  // The model as `pose` would load it (the same words, checked when the file was read).
+  ParsedArgs parsed;
+  if (std::string e = parse_args(pose_command_spec(), args, parsed); !e.empty()) {
+    result.error = e;
+    return;
+  }
+  if (std::string e = load_once(loaded, parsed.positional()[0], parsed.has("quiet"), load_options(parsed),
+                                result);
+      !e.empty()) {
+    result.error = e;
+    return;
+  }
   CapturedFailure failure;
-  const int code = run_pose(args);
+  const int code = run_pose_loaded(args, *loaded.asset);
   if (code == 0) {
     result.status = JobStatus::Ok;
   } else {
@@ -210,7 +230,7 @@ void run_batch_jobs(const std::vector<BatchJob>& jobs, const std::vector<int>& m
     result.status = JobStatus::Failed;
     const Clock::time_point start = Clock::now();
     if (jobs[i].command == "pose")
-      run_pose_job(jobs[i], options, result);
+      run_pose_job(jobs[i], options, loaded, result);
     else
       run_render_job(jobs[i], options, loaded, result);
     result.seconds = std::chrono::duration<double>(Clock::now() - start).count();

@@ -19,7 +19,8 @@ struct JobResult {
   JobStatus status = JobStatus::NotRun;
   int frames = 0;  // frames drawn
   double seconds = 0.0;
-  std::string error;  // one line, for Failed
+  bool loaded_model = false;  // this job read its model from the file (the others of it reuse it)
+  std::string error;          // one line, for Failed
 };
 
 struct BatchRunOptions {

@@ -38,7 +38,7 @@ const CommandSpec kSpec = {
         {"jobs", "N", "local worker processes (default 1); jobs are dealt round-robin"},
         {"skip-existing", "", "skip outputs already written (resume an interrupted batch)"},
         {"overwrite", "", "let every job replace its outputs"},
-        {"report", "FILE", "write a JSON report of every job (status, frames, seconds, error)"},
+        {"report", "FILE", "write a JSON report of every job (status, frames, seconds, whether it loaded its model, error)"},
         {"shard", "K/N",
          "run only jobs j (counted from 0 in file order) with j mod N = K (default "
          "GLSKIN_SHARD/GLSKIN_SHARDS)"},
@@ -53,20 +53,22 @@ std::string one_line(std::string text) {
   return text;
 }
 
-// A worker's results travel to the parent as lines "job TAB status TAB frames TAB seconds TAB error".
+// A worker's results travel to the parent as lines "job TAB status TAB frames TAB seconds TAB loaded TAB
+// error".
 std::string encode(const JobResult& r) {
   std::ostringstream s;
   s << r.job << '\t' << static_cast<int>(r.status) << '\t' << r.frames << '\t' << r.seconds << '\t'
-    << one_line(r.error) << '\n';
+    << (r.loaded_model ? 1 : 0) << '\t' << one_line(r.error) << '\n';
   return s.str();
 }
 
 bool decode(const std::string& line, JobResult& r) {
   std::istringstream s(line);
-  std::string job, status, frames, seconds;
+  std::string job, status, frames, seconds, loaded;
   if (!std::getline(s, job, '\t') || !std::getline(s, status, '\t') || !std::getline(s, frames, '\t') ||
-      !std::getline(s, seconds, '\t'))
+      !std::getline(s, seconds, '\t') || !std::getline(s, loaded, '\t'))
     return false;
+  r.loaded_model = loaded == "1";
   std::getline(s, r.error);
   int st = 0;
   if (!parse_int(job, r.job) || !parse_int(status, st) || !parse_int(frames, r.frames) || st < 0 || st > 4)
@@ -116,7 +118,7 @@ void run_on_workers(const std::vector<BatchJob>& jobs, const std::vector<int>& m
     int fds[2];
     if (::pipe(fds) != 0) {
       for (int j : w.jobs)
-        done(JobResult{j, JobStatus::Failed, 0, 0.0, "cannot start a worker: pipe failed"});
+        done(JobResult{j, JobStatus::Failed, 0, 0.0, false, "cannot start a worker: pipe failed"});
       w.jobs.clear();
       continue;
     }
@@ -139,7 +141,7 @@ void run_on_workers(const std::vector<BatchJob>& jobs, const std::vector<int>& m
     if (pid < 0) {
       ::close(fds[0]);
       for (int j : w.jobs)
-        done(JobResult{j, JobStatus::Failed, 0, 0.0, "cannot start a worker: fork failed"});
+        done(JobResult{j, JobStatus::Failed, 0, 0.0, false, "cannot start a worker: fork failed"});
       w.jobs.clear();
       continue;
     }
@@ -200,7 +202,7 @@ void run_on_workers(const std::vector<BatchJob>& jobs, const std::vector<int>& m
     if (WIFSIGNALED(status))
       why = "its worker process was killed by signal " + std::to_string(WTERMSIG(status));
     for (int j : w.jobs)
-      if (j >= 0) done(JobResult{j, interrupted() ? JobStatus::NotRun : JobStatus::Failed, 0, 0.0, why});
+      if (j >= 0) done(JobResult{j, interrupted() ? JobStatus::NotRun : JobStatus::Failed, 0, 0.0, false, why});
   }
 }
 
@@ -231,6 +233,11 @@ std::string write_report(const std::string& path, const std::string& jobs_file, 
   json.value(static_cast<double>(frames));
   json.key("seconds");
   json.value(seconds);
+  // Model files read, over all workers: a model's jobs share one load per worker that runs any of them.
+  int loads = 0;
+  for (size_t i = 0; i < jobs.size(); ++i) loads += selected[i] && results[i].loaded_model ? 1 : 0;
+  json.key("model_loads");
+  json.value(loads);
   json.end_object();
   json.key("jobs");
   json.begin_array();
@@ -250,6 +257,8 @@ std::string write_report(const std::string& path, const std::string& jobs_file, 
     json.value(r.frames);
     json.key("seconds");
     json.value(r.seconds);
+    json.key("loaded_model");
+    json.boolean(r.loaded_model);
     if (!r.error.empty()) {
       json.key("error");
       json.value(r.error);

@@ -123,9 +123,7 @@ void write_vec3s(JsonWriter& json, const std::vector<glm::vec3>& v) {
   json.end_array();
 }
 
-}  // namespace
-
-int run_pose(const Args& args) {
+int pose(const Args& args, const scene::Asset* loaded) {
   ParsedArgs opt;
   if (std::string e = parse_args(kSpec, args, opt); !e.empty()) return fail_usage("pose", e);
   if (opt.help_requested()) {
@@ -143,9 +141,11 @@ int run_pose(const Args& args) {
     return fail_usage("pose", output + " exists (use --overwrite to replace it)");
 
   const std::string path = opt.positional()[0];
-  scene::Asset asset;
-  if (std::string e = load_model(path, asset, opt.has("quiet"), load_options(opt)); !e.empty())
-    return fail_usage("pose", e);
+  scene::Asset own;
+  if (!loaded)
+    if (std::string e = load_model(path, own, opt.has("quiet"), load_options(opt)); !e.empty())
+      return fail_usage("pose", e);
+  const scene::Asset& asset = loaded ? *loaded : own;
   int animation = -1, scene = 0;
   if (std::string e = select_animation(asset, opt.value_or("animation", ""), animation); !e.empty())
     return fail_usage("pose", e);
@@ -286,5 +286,11 @@ int run_pose(const Args& args) {
     if (std::string e = file.commit(); !e.empty()) return fail_usage("pose", e);
   return 0;
 }
+
+}  // namespace
+
+int run_pose(const Args& args) { return pose(args, nullptr); }
+int run_pose_loaded(const Args& args, const scene::Asset& asset) { return pose(args, &asset); }
+const CommandSpec& pose_command_spec() { return kSpec; }
 
 }  // namespace glskin::app

@@ -5,13 +5,22 @@
 #include <string>
 #include <vector>
 
+namespace glskin::scene {
+struct Asset;
+}
+
 namespace glskin::app {
+struct CommandSpec;
 
 using Args = std::vector<std::string>;
 
 int run_info(const Args& args);
 int run_render(const Args& args);
 int run_pose(const Args& args);
+// `pose` on a model already loaded (a batch loads each model once for all its jobs): `asset` is MODEL of
+// `args` as load_model reads it with the args' load options.
+int run_pose_loaded(const Args& args, const scene::Asset& asset);
+const CommandSpec& pose_command_spec();
 int run_compare(const Args& args);
 int run_demo(const Args& args);
 int run_view(const Args& args);

@@ -331,6 +331,9 @@ if(Python3_FOUND)
     COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/batch_resume_check.py ${GLSKIN_BIN} ${CMAKE_SOURCE_DIR}
             ${CMAKE_CURRENT_BINARY_DIR}/batch_resume)
   set_tests_properties(app_batch_interrupted_resumed_and_sharded PROPERTIES TIMEOUT 300)
+  add_test(NAME app_batch_pose_jobs_share_their_model
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/batch_pose_check.py ${GLSKIN_BIN} ${TENTACLE}
+            ${CMAKE_SOURCE_DIR}/assets/humanoid.gltf ${CMAKE_CURRENT_BINARY_DIR}/batch_pose)
   add_test(NAME app_batch_failed_job_is_reported
     COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/batch_failure_check.py ${GLSKIN_BIN} ${TENTACLE}
             ${CMAKE_CURRENT_BINARY_DIR}/batch_failure)
