@@ -192,8 +192,8 @@ void run_pose_job(const BatchJob& line, const BatchRunOptions& options, Loaded& 
     result.error = e;
     return;
   }
-  if (std::string e = load_once(loaded, parsed.positional()[0], parsed.has("quiet"), load_options(parsed),
-                                result);
+  if (std::string e =
+          load_once(loaded, parsed.positional()[0], parsed.has("quiet"), load_options(parsed), result);
       !e.empty()) {
     result.error = e;
     return;

@@ -38,7 +38,8 @@ const CommandSpec kSpec = {
         {"jobs", "N", "local worker processes (default 1); jobs are dealt round-robin"},
         {"skip-existing", "", "skip outputs already written (resume an interrupted batch)"},
         {"overwrite", "", "let every job replace its outputs"},
-        {"report", "FILE", "write a JSON report of every job (status, frames, seconds, whether it loaded its model, error)"},
+        {"report", "FILE",
+         "write a JSON report of every job (status, frames, seconds, whether it loaded its model, error)"},
         {"shard", "K/N",
          "run only jobs j (counted from 0 in file order) with j mod N = K (default "
          "GLSKIN_SHARD/GLSKIN_SHARDS)"},
@@ -202,7 +203,8 @@ void run_on_workers(const std::vector<BatchJob>& jobs, const std::vector<int>& m
     if (WIFSIGNALED(status))
       why = "its worker process was killed by signal " + std::to_string(WTERMSIG(status));
     for (int j : w.jobs)
-      if (j >= 0) done(JobResult{j, interrupted() ? JobStatus::NotRun : JobStatus::Failed, 0, 0.0, false, why});
+      if (j >= 0)
+        done(JobResult{j, interrupted() ? JobStatus::NotRun : JobStatus::Failed, 0, 0.0, false, why});
   }
 }
 

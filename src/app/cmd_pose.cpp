@@ -289,8 +289,14 @@ int pose(const Args& args, const scene::Asset* loaded) {
 
 }  // namespace
 
-int run_pose(const Args& args) { return pose(args, nullptr); }
-int run_pose_loaded(const Args& args, const scene::Asset& asset) { return pose(args, &asset); }
-const CommandSpec& pose_command_spec() { return kSpec; }
+int run_pose(const Args& args) {
+  return pose(args, nullptr);
+}
+int run_pose_loaded(const Args& args, const scene::Asset& asset) {
+  return pose(args, &asset);
+}
+const CommandSpec& pose_command_spec() {
+  return kSpec;
+}
 
 }  // namespace glskin::app
