@@ -20,6 +20,7 @@ add_executable(glskin
   orbit.cpp
   clip_overview.cpp
   annotations.cpp
+  frame_annotation.cpp
   interrupt.cpp
   batch_jobs.cpp
   batch_runner.cpp

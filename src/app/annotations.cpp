@@ -1,20 +1,14 @@
 // --annotations FILE.json: for datasets, per frame the camera (OpenCV intrinsics K and extrinsics R, t;
 // OpenGL view and projection), every joint's world position and its projected pixel with a flag (in the
-// image, outside it, behind the camera), and the skinned mesh's 2D bounding box. The projection is the
-// renderer's own (Camera::view and ::projection), so the pixels are where the joints are drawn.
+// image, occluded by the mesh, outside it, behind the camera), and the skinned mesh's 2D bounding box
+// (computed by frame_annotation.hpp, which the Python module shares). The projection is the renderer's own
+// (Camera::view and ::projection), so the pixels are where the joints are drawn.
+#include "app/frame_annotation.hpp"
 #include "app/frame_sink.hpp"
 #include "app/json_writer.hpp"
 #include "image/atomic_file.hpp"
-#include "scene/hierarchy.hpp"
-#include "skin/lbs.hpp"
-#include "skin/morph.hpp"
 
-#include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/type_ptr.hpp>
-
-#include <algorithm>
-#include <cmath>
-#include <set>
 
 namespace glskin::app {
 namespace {
@@ -30,24 +24,28 @@ constexpr const char* kOpenGl =
     "view and projection column-major as glTF; eye space looks along -Z with +Y up; clip = projection view "
     "X_world, NDC in [-1, 1], u = (x_ndc + 1) W / 2, v = (1 - y_ndc) H / 2; depth = -z_eye in metres";
 constexpr const char* kVisibility =
-    "\"in_image\": the joint projects inside [0, W] x [0, H]; \"outside\": in front of the camera but "
-    "outside "
-    "the image; \"behind\": not in front of the camera (no pixel). Occlusion by the mesh is not computed";
+    "\"in_image\": the joint projects inside [0, W] x [0, H] and no other part of the mesh hides it; "
+    "\"occluded\": it projects inside the image but the rendered surface at its pixel is nearer than it by "
+    "more than its tolerance; \"outside\": in front of the camera but outside the image; \"behind\": not "
+    "in front of the camera (no pixel)";
+constexpr const char* kOcclusion =
+    "per joint in the image, surface_depth is the rendered depth (metres along the view axis, 0 = nothing "
+    "drawn) at the pixel holding it, and tolerance = r + 0.01 x the mesh's size: r is the largest distance "
+    "this frame from the joint to a skinned vertex whose largest weight is the joint's (the reach of its "
+    "own body part, whose surface always lies in front of it; a joint that is no vertex's largest weight "
+    "takes the largest r of its parent and child joints), the size the diagonal of the skinned vertices' "
+    "bounding box; occluded when surface_depth > 0 and surface_depth < depth - tolerance";
 
 class AnnotationsSink final : public FrameSink {
  public:
   AnnotationsSink(const std::string& path, const scene::Asset& asset, int scene, const OutputPattern* frames,
                   int width, int height)
-      : path_(path), asset_(asset), scene_(scene), width_(width), height_(height) {
+      : path_(path), asset_(asset), width_(width), height_(height), annotator_(asset, scene, width, height) {
     if (frames) frames_ = *frames, has_frames_ = true;
-    std::set<int> joints;
-    for (const scene::Skin& skin : asset.skins) joints.insert(skin.joints.begin(), skin.joints.end());
-    joints_.assign(joints.begin(), joints.end());
-    for (int n : scene::scene_nodes(asset, scene))
-      if (asset.nodes[static_cast<size_t>(n)].mesh >= 0) mesh_nodes_.push_back(n);
   }
 
   void outputs(std::vector<std::string>& paths) const override { paths.push_back(path_); }
+  bool wants_depth() const override { return true; }  // the occlusion test
 
   std::string frame(const FrameInfo& info, const image::Image&) override {
     if (!json_) {
@@ -55,10 +53,9 @@ class AnnotationsSink final : public FrameSink {
       json_ = std::make_unique<JsonWriter>(file_.get());
       begin();
     }
-    const gpu::Camera& camera = *info.camera;
-    if (camera.orthographic) return path_ + ": --annotations needs a perspective camera";
-    const glm::dmat4 view(camera.view());
-    const glm::dmat4 projection(camera.projection(static_cast<float>(width_) / height_));
+    if (std::string e = annotator_.annotate(*info.pose, *info.camera, info.depth, annotation_); !e.empty())
+      return path_ + ": " + e;
+    const FrameAnnotation& a = annotation_;
     JsonWriter& j = *json_;
     j.begin_object();
     j.key("index");
@@ -69,29 +66,35 @@ class AnnotationsSink final : public FrameSink {
       j.key("image");
       j.value(frames_.frame(info.index));
     }
-    write_camera(camera, view, projection);
+    write_camera(a);
     j.key("joints");
     j.begin_array();
-    for (int n : joints_) {
-      const glm::dvec3 world(info.pose->world[static_cast<size_t>(n)][3]);
+    for (const JointAnnotation& joint : a.joints) {
       j.begin_object();
       j.key("world");
-      write_vec(glm::value_ptr(world), 3);
-      double u = 0, v = 0, depth = 0;
-      const bool front = project(view, projection, world, u, v, depth);
+      write_vec(glm::value_ptr(joint.world), 3);
       j.key("depth");
-      j.value(depth);
-      if (front) {
-        const double pixel[2] = {u, v};
+      j.value(joint.depth);
+      if (joint.has_pixel) {
         j.key("pixel");
-        write_vec(pixel, 2);
+        write_vec(glm::value_ptr(joint.pixel), 2);
+      }
+      if (joint.tested) {
+        j.key("surface_depth");
+        j.value(joint.surface_depth);
+        j.key("tolerance");
+        j.value(joint.tolerance);
       }
       j.key("visibility");
-      j.value(std::string(!front ? "behind" : inside(u, v) ? "in_image" : "outside"));
+      j.value(std::string(joint_visibility_name(joint.visibility)));
       j.end_object();
     }
     j.end_array();
-    write_bbox(*info.pose, view, projection);
+    j.key("bbox");
+    if (a.has_bbox)
+      write_vec(a.bbox, 4);
+    else
+      j.null();
     j.end_object();
     return {};
   }
@@ -129,6 +132,8 @@ class AnnotationsSink final : public FrameSink {
     j.value(std::string(kOpenGl));
     j.key("visibility");
     j.value(std::string(kVisibility));
+    j.key("occlusion");
+    j.value(std::string(kOcclusion));
     j.key("bbox");
     j.value(
         std::string("[u_min, v_min, u_max, v_max] of the skinned vertices in front of the camera, clipped "
@@ -136,7 +141,7 @@ class AnnotationsSink final : public FrameSink {
     j.end_object();
     j.key("joints");
     j.begin_array();
-    for (int n : joints_) {
+    for (int n : annotator_.joints()) {
       j.begin_object();
       j.key("node");
       j.value(n);
@@ -155,88 +160,32 @@ class AnnotationsSink final : public FrameSink {
     json_->end_array();
   }
 
-  void write_camera(const gpu::Camera& camera, const glm::dmat4& view, const glm::dmat4& projection) {
+  void write_camera(const FrameAnnotation& a) {
     JsonWriter& j = *json_;
-    const double f = 0.5 * height_ / std::tan(0.5 * glm::radians(double(camera.fov_y_degrees)));
-    const double k[9] = {f, 0, 0.5 * width_, 0, f, 0.5 * height_, 0, 0, 1};
-    // OpenCV's camera axes are OpenGL's eye axes with Y and Z flipped.
-    double r[9], t[3];
-    for (int row = 0; row < 3; ++row) {
-      const double flip = row == 0 ? 1.0 : -1.0;
-      for (int col = 0; col < 3; ++col) r[row * 3 + col] = flip * view[col][row];
-      t[row] = flip * view[3][row];
-    }
     j.key("camera");
     j.begin_object();
     j.key("K");
-    write_vec(k, 9);
+    write_vec(a.K, 9);
     j.key("R");
-    write_vec(r, 9);
+    write_vec(a.R, 9);
     j.key("t");
-    write_vec(t, 3);
+    write_vec(a.t, 3);
     j.key("view");
-    write_vec(glm::value_ptr(view), 16);
+    write_vec(glm::value_ptr(a.view), 16);
     j.key("projection");
-    write_vec(glm::value_ptr(projection), 16);
+    write_vec(glm::value_ptr(a.projection), 16);
     j.key("fov_y_degrees");
-    j.value(camera.fov_y_degrees);
+    j.value(a.fov_y_degrees);
     j.end_object();
-  }
-
-  // Pixel (u, v) and depth -z_eye of a world point; false when it is not in front of the camera.
-  bool project(const glm::dmat4& view, const glm::dmat4& projection, const glm::dvec3& world, double& u,
-               double& v, double& depth) const {
-    const glm::dvec4 eye = view * glm::dvec4(world, 1.0);
-    depth = -eye.z;
-    if (!(depth > 0.0)) return false;
-    const glm::dvec4 clip = projection * eye;
-    u = (clip.x / clip.w + 1.0) * 0.5 * width_;
-    v = (1.0 - clip.y / clip.w) * 0.5 * height_;
-    return true;
-  }
-  bool inside(double u, double v) const { return u >= 0 && u <= width_ && v >= 0 && v <= height_; }
-
-  void write_bbox(const anim::Pose& pose, const glm::dmat4& view, const glm::dmat4& projection) {
-    double lo[2] = {1e300, 1e300}, hi[2] = {-1e300, -1e300};
-    bool any = false;
-    for (int n : mesh_nodes_) {
-      const scene::Node& node = asset_.nodes[static_cast<size_t>(n)];
-      for (const scene::Primitive& p : asset_.meshes[static_cast<size_t>(node.mesh)].primitives) {
-        // As `pose` and the renderer: skinned by the node's skin, else morphed and moved by its world matrix.
-        if (node.skin >= 0) {
-          skin::skin_primitive(p, pose.palettes[static_cast<size_t>(node.skin)], pose.morph_weights[n],
-                               positions_, nullptr);
-        } else {
-          skin::morph_primitive(p, pose.morph_weights[n], positions_, nullptr);
-          for (glm::vec3& q : positions_)
-            q = glm::vec3(pose.world[static_cast<size_t>(n)] * glm::vec4(q, 1.0f));
-        }
-        for (const glm::vec3& q : positions_) {
-          double u, v, depth;
-          if (!project(view, projection, glm::dvec3(q), u, v, depth)) continue;
-          any = true;
-          lo[0] = std::min(lo[0], u), lo[1] = std::min(lo[1], v);
-          hi[0] = std::max(hi[0], u), hi[1] = std::max(hi[1], v);
-        }
-      }
-    }
-    json_->key("bbox");
-    const double box[4] = {std::clamp(lo[0], 0.0, double(width_)), std::clamp(lo[1], 0.0, double(height_)),
-                           std::clamp(hi[0], 0.0, double(width_)), std::clamp(hi[1], 0.0, double(height_))};
-    if (!any || box[0] >= box[2] || box[1] >= box[3])
-      json_->null();
-    else
-      write_vec(box, 4);
   }
 
   std::string path_;
   const scene::Asset& asset_;
-  int scene_;
   int width_, height_;
   OutputPattern frames_;
   bool has_frames_ = false;
-  std::vector<int> joints_, mesh_nodes_;
-  std::vector<glm::vec3> positions_;
+  Annotator annotator_;
+  FrameAnnotation annotation_;  // reused frame to frame
   image::AtomicFile file_;
   std::unique_ptr<JsonWriter> json_;
 };

@@ -396,6 +396,10 @@ if(Python3_FOUND)
   add_test(NAME app_render_annotations_match_independent_projection
     COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/annotations_check.py ${GLSKIN_BIN} ${TENTACLE}
             ${CMAKE_CURRENT_BINARY_DIR}/annotations)
+  # The "occluded" flag against a ray cast through the skinned triangles (tentacle from above and the side).
+  add_test(NAME app_render_annotations_occlusion_matches_ray_cast
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/occlusion_check.py ${GLSKIN_BIN} ${TENTACLE}
+            ${CMAKE_CURRENT_BINARY_DIR}/occlusion)
 endif()
 add_failure_cases(
   "annotations_with_crowd|--annotations describes one character|render^${TENTACLE}^--crowd^2^--annotations^${BAD_DIR}/a.json"
