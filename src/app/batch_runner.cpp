@@ -71,6 +71,16 @@ bool keep_missing(const RenderJob& job, const scene::Asset& asset, RenderPlan& p
     drawn.insert(drawn.end(), missing.begin(), missing.end());
     kept.push_back(make_depth_sink(depth, missing));
   }
+  if (!job.id_mask_text.empty()) {
+    const std::vector<int> missing = missing_of(job.id_mask);
+    drawn.insert(drawn.end(), missing.begin(), missing.end());
+    const std::string table = job.shard.index == 0 ? mask_table_path(job.id_mask) : "";
+    // The table is written after the last frame drawn: remade (from the frames drawn) when absent.
+    const bool table_missing = !table.empty() && absent(table);
+    if (!missing.empty() || table_missing)
+      kept.push_back(make_mask_sink(job.id_mask, missing, table_missing ? table : "", asset, plan.scene));
+    if (table_missing && drawn.empty()) drawn.push_back(plan.frames.front());
+  }
   if (!job.annotations.empty() && absent(job.annotations)) {
     kept.push_back(make_annotations_sink(job.annotations, asset, plan.scene,
                                          job.png_frames ? &job.pattern : nullptr, plan.render.width,

@@ -8,6 +8,7 @@
 #include "app/render_plan.hpp"
 #include "image/image.hpp"
 
+#include <cstdint>
 #include <memory>
 #include <string>
 #include <vector>
@@ -23,6 +24,8 @@ struct FrameInfo {
   // Metres along the view axis per pixel (rows top to bottom, 0: nothing drawn); only for sinks that
   // want_depth(), else null.
   const std::vector<float>* depth = nullptr;
+  // Primitive ids per pixel (gpu/id_pass.hpp; same layout), only for sinks that wants_ids(), else null.
+  const std::vector<uint32_t>* ids = nullptr;
 };
 
 class FrameSink {
@@ -39,6 +42,8 @@ class FrameSink {
   virtual std::string summary() const { return {}; }
   // Whether frame() needs info.depth (a read back of the depth buffer per frame).
   virtual bool wants_depth() const { return false; }
+  // Whether frame() needs info.ids (the id pass, drawn per frame).
+  virtual bool wants_ids() const { return false; }
 };
 
 // One PNG per frame of `frames`, named by the pattern with the frame's number (other frames handed to it
@@ -54,6 +59,12 @@ std::unique_ptr<FrameSink> make_video_sink(const std::string& path, double fps, 
 // --depth: per frame a 16-bit greyscale PNG (the pattern with "depth_" before the number) of the depth in
 // millimetres (value = round(1000 x metres), 0 = nothing drawn, 65535 = 65.535 m or farther).
 std::unique_ptr<FrameSink> make_depth_sink(const OutputPattern& pattern, const std::vector<int>& frames);
+
+// --id-mask PATTERN (mask_sink.cpp): per frame of `frames` a 16-bit PNG of primitive ids, and the id table
+// `table` (mask_table_path; "" = not written, e.g. by all shards but the first) after the last frame.
+std::string mask_table_path(const OutputPattern& pattern);
+std::unique_ptr<FrameSink> make_mask_sink(const OutputPattern& pattern, const std::vector<int>& frames,
+                                          const std::string& table, const scene::Asset& asset, int scene);
 
 // --annotations FILE.json: per frame the camera and every joint projected (annotations.cpp).
 std::unique_ptr<FrameSink> make_annotations_sink(const std::string& path, const scene::Asset& asset,

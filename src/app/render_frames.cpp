@@ -2,6 +2,7 @@
 
 #include "app/interrupt.hpp"
 #include "gpu/depth_readback.hpp"
+#include "gpu/id_pass.hpp"
 #include "image/premultiplied.hpp"
 
 #include <chrono>
@@ -40,6 +41,10 @@ FrameSinks make_frame_sinks(const RenderJob& job, const RenderPlan& plan, const 
       sinks.push_back(make_contact_sheet_sink(job.pattern.sheet(), count));
   }
   if (job.depth) sinks.push_back(make_depth_sink(job.pattern.with_infix("depth_"), plan.frames));
+  if (!job.id_mask_text.empty())  // the id table once, by the first shard
+    sinks.push_back(make_mask_sink(job.id_mask, plan.frames,
+                                   job.shard.index == 0 ? mask_table_path(job.id_mask) : "", asset,
+                                   plan.scene));
   if (!job.annotations.empty())
     sinks.push_back(make_annotations_sink(job.annotations, asset, plan.scene,
                                           job.png_frames ? &job.pattern : nullptr, plan.render.width,
@@ -82,6 +87,11 @@ std::string render_frames(HeadlessSession& session, const scene::Asset& asset, R
   std::unique_ptr<gpu::DepthReadback> depth_reader;
   if (want_depth) depth_reader = std::make_unique<gpu::DepthReadback>(session.gl());
   std::vector<float> depth;
+  bool want_ids = false;  // --id-mask
+  for (const auto& sink : sinks) want_ids = want_ids || sink->wants_ids();
+  std::unique_ptr<gpu::IdPass> id_pass;
+  if (want_ids) id_pass = std::make_unique<gpu::IdPass>(session.gl());
+  std::vector<uint32_t> ids;
   const int total = static_cast<int>(plan.frames.size());
   for (int n = 0; n < total; ++n) {
     const int index = plan.frames[static_cast<size_t>(n)];
@@ -114,7 +124,13 @@ std::string render_frames(HeadlessSession& session, const scene::Asset& asset, R
     if (depth_reader)
       if (std::string e = depth_reader->read(session.renderer().framebuffer(), camera, depth); !e.empty())
         return e;
-    const FrameInfo info{index, time, pose, &camera, depth_reader ? &depth : nullptr};
+    if (id_pass && pose)
+      if (std::string e =
+              id_pass->draw(session.renderer(), asset, plan.scene, *pose, camera, plan.render, ids);
+          !e.empty())
+        return e;
+    const FrameInfo info{
+        index, time, pose, &camera, depth_reader ? &depth : nullptr, id_pass ? &ids : nullptr};
     for (auto& sink : sinks)
       if (std::string e = sink->frame(info, frame); !e.empty()) return e;
     stats.write_s += seconds_since(t);

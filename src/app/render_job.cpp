@@ -48,6 +48,10 @@ CommandSpec make_spec() {
           {"depth", "",
            "per frame a 16-bit PNG of the depth in millimetres (<pattern> with depth_ before the number; "
            "0 = nothing drawn), pixel-aligned with the colour frame"},
+          {"id-mask", "PATTERN",
+           "per frame a 16-bit PNG of primitive ids, pixel-aligned with the colour frame (0 = background, "
+           "id = 1 + draw index, single-sampled: see docs/annotations.md), e.g. out/mask_%04d.png, and the "
+           "table of ids <pattern> with ids for the number, .json"},
           {"video", "FILE",
            "also (or, without --output, only) write the frames as a video at --fps: .mp4 (H.264, yuv420p), "
            ".webm (VP9), .gif (one palette per clip, dithered) or .png (APNG, lossless)"},
@@ -144,6 +148,12 @@ std::string parse_render_job(const ParsedArgs& opt, bool read_environment, Rende
   job.depth = opt.has("depth");
   if (job.depth && opt.has("clips"))
     return "--clips all writes sheets: write depth per clip with --animation";
+  if (auto m = opt.value("id-mask")) {
+    if (job.crowd_mode) return "--id-mask draws one character's primitives: not with --crowd";
+    if (opt.has("clips")) return "--clips all writes sheets: write id masks per clip with --animation";
+    if (std::string e = job.id_mask.parse(*m); !e.empty()) return "--id-mask " + *m + ": " + e;
+    job.id_mask_text = *m;
+  }
   if (auto v = opt.value("video")) {
     job.video = *v;
     video::Format format;

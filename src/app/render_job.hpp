@@ -42,9 +42,11 @@ struct RenderJob {
   bool all_clips = false;     // --clips all: every animation in turn, a sheet each and an overview
   std::string annotations;    // --annotations FILE.json ("" for none)
   bool depth = false;         // --depth: 16-bit depth PNGs beside the frames
-  std::string video;          // --video FILE ("" for none): the format from the extension
-  int crf = -1;               // --crf (-1: the format's default)
-  double video_fps = 30.0;    // --fps as a number: the video's frame rate
+  std::string id_mask_text;   // --id-mask PATTERN ("" for none): 16-bit primitive-id PNGs
+  OutputPattern id_mask;
+  std::string video;        // --video FILE ("" for none): the format from the extension
+  int crf = -1;             // --crf (-1: the format's default)
+  double video_fps = 30.0;  // --fps as a number: the video's frame rate
   bool overwrite = false;
   Shard shard;  // which frames this run renders (their numbers stay those of the whole run)
 

@@ -23,6 +23,9 @@ std::string make_render_plan(const RenderJob& job, const scene::Asset& asset, Re
       !e.empty())
     return job.model + ": " + e;
   const int count = static_cast<int>(plan.times.size());
+  if (count > 1 && !job.id_mask_text.empty() && !job.id_mask.has_number())
+    return "--id-mask " + job.id_mask_text + ": rendering " + std::to_string(count) +
+           " frames needs a frame number in the pattern, e.g. %04d";
   if (count > 1 && job.png_frames && !job.pattern.has_number())
     return "--output " + job.pattern_text + ": rendering " + std::to_string(count) +
            " frames needs a frame number in the pattern, e.g. %04d";

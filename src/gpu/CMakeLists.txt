@@ -5,6 +5,7 @@ set(GLSKIN_SHADER_DIR ${CMAKE_SOURCE_DIR}/shaders)
 set(glskin_shaders
   skin.vert kSkinVert
   mesh.frag kMeshFrag
+  id.frag kIdFrag
   lines.vert kLinesVert
   lines.frag kLinesFrag
 )
@@ -32,6 +33,7 @@ add_library(glskin_gpu STATIC
   shader.cpp
   framebuffer.cpp
   depth_readback.cpp
+  id_pass.cpp
   camera.cpp
   gpu_asset.cpp
   renderer.cpp

@@ -405,6 +405,19 @@ add_failure_cases(
   "annotations_with_crowd|--annotations describes one character|render^${TENTACLE}^--crowd^2^--annotations^${BAD_DIR}/a.json"
   "annotations_with_clips|write annotations per clip|render^${TENTACLE}^--clips^all^--annotations^${BAD_DIR}/a.json")
 
+# --id-mask: primitive ids of two quads written by the test, against their projected rectangles and the
+# colour frame's coverage; the id table; a batch job writes the same bytes.
+if(Python3_FOUND)
+  add_test(NAME app_render_id_mask_matches_projected_quads
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/mask_check.py ${GLSKIN_BIN}
+            ${CMAKE_CURRENT_BINARY_DIR}/id_mask)
+endif()
+add_failure_cases(
+  "id_mask_with_crowd|--id-mask draws one character's primitives: not with --crowd|render^${TENTACLE}^--crowd^2^--id-mask^${BAD_DIR}/m_%d.png"
+  "id_mask_with_clips|write id masks per clip|render^${TENTACLE}^--clips^all^--id-mask^${BAD_DIR}/m_%d.png"
+  "id_mask_without_number|--id-mask ${BAD_DIR}/m.png: rendering 3 frames needs a frame number|render^${TENTACLE}^--frames^3^--id-mask^${BAD_DIR}/m.png^--output^${BAD_DIR}/c_%d.png"
+  "id_mask_bad_pattern|--id-mask ${BAD_DIR}/m_%s.png: |render^${TENTACLE}^--id-mask^${BAD_DIR}/m_%s.png")
+
 # --depth: 16-bit millimetre depth of a quad at a known distance, perspective and orthographic.
 if(Python3_FOUND)
   add_test(NAME app_render_depth_is_metric
