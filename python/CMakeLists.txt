@@ -17,11 +17,12 @@ if(NOT Python_FOUND OR NOT pybind11_FOUND)
   return()
 endif()
 
-# The CLI's option parser, pose source and camera choice are compiled in, so blend/crossfade/IK and
-# --camera mean exactly what `glskin pose` and `glskin render` mean by them.
+# The CLI's option parser, pose source, camera choice and frame annotations are compiled in, so
+# blend/crossfade/IK, --camera and annotations mean exactly what `glskin pose` and `glskin render` mean.
 # NO_EXTRAS: no LTO (minutes of serial link-time compilation on a small machine) and no strip.
 pybind11_add_module(glskin_python NO_EXTRAS glskin_module.cpp render.cpp ${PROJECT_SOURCE_DIR}/src/app/pose_source.cpp
-                    ${PROJECT_SOURCE_DIR}/src/app/cli.cpp ${PROJECT_SOURCE_DIR}/src/app/camera_option.cpp)
+                    ${PROJECT_SOURCE_DIR}/src/app/cli.cpp ${PROJECT_SOURCE_DIR}/src/app/camera_option.cpp
+                    ${PROJECT_SOURCE_DIR}/src/app/frame_annotation.cpp)
 target_link_libraries(glskin_python PRIVATE glskin_gltf glskin_anim glskin_anim_blend glskin_anim_ik glskin_skin glskin_gpu
                       glskin_context)
 set_target_properties(glskin_python PROPERTIES OUTPUT_NAME glskin LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/python)

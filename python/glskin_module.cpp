@@ -301,14 +301,17 @@ PYBIND11_MODULE(glskin, m) {
   m.def(
       "render",
       [](const Model& model, const py::object& clip, float time, std::pair<int, int> size,
-         const std::string& camera, const std::string& backend, const py::kwargs& kwargs) {
+         const std::string& camera, const std::string& backend, bool annotations, const py::kwargs& kwargs) {
         return python::render(model.asset, clip_index(*model.asset, clip), time, size.first, size.second,
-                              camera, backend, kwargs);
+                              camera, backend, annotations, kwargs);
       },
       py::arg("model"), py::arg("clip"), py::arg("time"), py::arg("size") = std::make_pair(512, 512),
-      py::arg("camera") = "auto", py::arg("backend") = "auto",
+      py::arg("camera") = "auto", py::arg("backend") = "auto", py::arg("annotations") = false,
       "One frame headless (EGL, else OSMesa) as an H×W×4 uint8 array, as `glskin render --time T`: "
-      "size=(W, H), camera='auto' or 'EX,EY,EZ,TX,TY,TZ,FOVY', and the pose options of evaluate().");
+      "size=(W, H), camera='auto' or 'EX,EY,EZ,TX,TY,TZ,FOVY', and the pose options of evaluate(). "
+      "annotations=True returns (image, dict): the frame's camera (K, R, t, view, projection), every "
+      "joint's world position, depth, pixel and visibility (in_image, occluded, outside, behind) and the "
+      "skinned mesh's bounding box, as one frame of `glskin render --annotations`.");
   m.def("load", &load_model, py::arg("path"), py::arg("load_images") = true, py::arg("resource_root") = "",
         "Loads a .gltf/.glb file (load_images=False skips decoding textures: evaluation does not need them). "
         "External buffers and images are read only from inside resource_root (default: the model's folder). "

@@ -14,9 +14,12 @@ namespace glskin::python {
 
 // clip: an animation index or name, or -1 (the rest pose, already resolved by the caller); camera: as
 // --camera ("auto", "EX,EY,EZ,TX,TY,TZ,FOVY" or a file camera N); pose_args: the CLI's pose options.
-// Throws ValueError for bad options, RuntimeError when no GL context can be made.
-pybind11::array_t<uint8_t> render(const std::shared_ptr<const scene::Asset>& asset, int clip, float time,
-                                  int width, int height, const std::string& camera,
-                                  const std::string& backend, const pybind11::kwargs& pose_args);
+// With `annotations`, returns (image, dict): the frame's annotations as `glskin render --annotations`
+// writes one frame of them ("camera", "joints", "bbox"; app/frame_annotation.hpp computes both), the joints
+// also carrying their "node" and "name". Throws ValueError for bad options, RuntimeError when no GL context
+// can be made.
+pybind11::object render(const std::shared_ptr<const scene::Asset>& asset, int clip, float time, int width,
+                        int height, const std::string& camera, const std::string& backend, bool annotations,
+                        const pybind11::kwargs& pose_args);
 
 }  // namespace glskin::python

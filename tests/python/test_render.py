@@ -1,6 +1,7 @@
 """glskin.render() against `glskin render --time T` on the same file, clip, size, camera and options: the same
 renderer on llvmpipe, so the pixels must be identical (the PNG is decoded here with zlib, independently of
 glskin's image code)."""
+import json
 import os
 import struct
 import subprocess
@@ -89,3 +90,45 @@ def test_render_errors(humanoid):
         glskin.render(humanoid, "walk", 0.0, size=(0, 32))
     with pytest.raises(ValueError, match="backend"):
         glskin.render(humanoid, "walk", 0.0, size=(32, 32), backend="vulkan")
+
+
+def assert_close(got, want, what, tol=1e-5):
+    if isinstance(want, list):
+        assert isinstance(got, list) and len(got) == len(want), what
+        for i, (g, w) in enumerate(zip(got, want)):
+            assert_close(g, w, f"{what}[{i}]", tol)
+    else:
+        assert abs(got - want) <= tol * max(1.0, abs(want)), f"{what}: {got} != {want}"
+
+
+# From the character's left side, so its right arm and leg are behind its body (occluded); and a
+# cross-fade, to check that the pose options reach the annotations too.
+@pytest.mark.parametrize("clip,time,camera,kwargs,args", [
+    ("wave", 1.0, "3.5,1.0,0.0,0,0.9,0,35", {}, []),
+    (None, 0.5, "1.5,1.6,3.0,0,0.9,0,40", {"crossfade": "idle,wave,0,1"}, ["--crossfade", "idle,wave,0,1"]),
+])
+def test_render_annotations_match_glskin_render(humanoid, tmp_path, clip, time, camera, kwargs, args):
+    image, annotations = glskin.render(humanoid, clip, time, size=(96, 80), camera=camera, annotations=True,
+                                       **kwargs)
+    assert image.shape == (80, 96, 4)
+    path = tmp_path / "annotations.json"
+    cli = [GLSKIN, "render", HUMANOID, "--time", str(time), "--size", "96x80", "--camera", camera,
+           "--annotations", str(path), "--output", str(tmp_path / "frame.png"), "--quiet"] + \
+        (["--animation", clip] if clip else []) + args
+    subprocess.run(cli, check=True)
+    reference = json.load(open(path))
+    frame = reference["frames"][0]
+    for key in ("K", "R", "t", "view", "projection", "fov_y_degrees"):
+        assert_close(annotations["camera"][key], frame["camera"][key], f"camera {key}")
+    assert len(annotations["joints"]) == len(frame["joints"]) == len(reference["joints"])
+    for got, want, header in zip(annotations["joints"], frame["joints"], reference["joints"]):
+        assert (got["node"], got["name"]) == (header["node"], header["name"])
+        assert got["visibility"] == want["visibility"], header["name"]
+        assert set(got) - {"node", "name"} == set(want), header["name"]
+        for key in set(want) - {"visibility"}:
+            assert_close(got[key], want[key], f"{header['name']} {key}")
+    assert_close(annotations["bbox"], frame["bbox"], "bbox")
+    flags = {j["visibility"] for j in annotations["joints"]}
+    assert "in_image" in flags
+    if clip == "wave":
+        assert "occluded" in flags  # the far side of the body
