@@ -66,8 +66,8 @@ function(glskin_install_package)
   set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)  # the glskin command's shared libraries
   # The headers and static libraries need the -dev packages of what they link and include, and
   # glskinConfig.cmake / glskin.pc look them up (pkg-config too): tests/install/check_deb.py derives this
-  # list from the package's own files and fails when one is missing.
+  # list from the package's own files and fails when one is missing. The Python module imports NumPy.
   set(CPACK_DEBIAN_PACKAGE_DEPENDS
-      "libglm-dev, libtinygltf-dev, nlohmann-json3-dev, zlib1g-dev, libstb-dev, libegl-dev, libosmesa6-dev, libdraco-dev, libmeshoptimizer-dev, libwebp-dev, pkgconf | pkg-config")
+      "libglm-dev, libtinygltf-dev, nlohmann-json3-dev, zlib1g-dev, libstb-dev, libegl-dev, libosmesa6-dev, libdraco-dev, libmeshoptimizer-dev, libwebp-dev, pkgconf | pkg-config, python3-numpy")
   include(CPack)  # inside the function: CPackConfig.cmake is written from this scope's variables
 endfunction()

@@ -29,8 +29,14 @@ set_target_properties(glskin_python PROPERTIES OUTPUT_NAME glskin LIBRARY_OUTPUT
 set(GLSKIN_PYTHON_MODULE_DIR ${PROJECT_BINARY_DIR}/python PARENT_SCOPE)
 set(GLSKIN_PYTHON_FOUND ON PARENT_SCOPE)
 
-# site-packages under the prefix, Python's own layout: lib/python3.X/site-packages.
+# Where the module goes under the prefix. Debian's python3 (the interpreter scripts/install-deps provides)
+# searches PREFIX/lib/python3/dist-packages for /usr and /usr/local, not lib/python3.X/site-packages, so a
+# .deb or a `cmake --install --prefix /usr/local` must use its layout; any other Python gets its own
+# posix_prefix layout. -DGLSKIN_PYTHON_INSTALL_DIR=... overrides both.
 execute_process(COMMAND "${GLSKIN_PYTHON}" -c
-                  "import sysconfig; print(sysconfig.get_path('platlib', 'posix_prefix', vars={'platbase': '', 'base': ''}).lstrip('/'))"
-                OUTPUT_VARIABLE GLSKIN_PYTHON_SITE OUTPUT_STRIP_TRAILING_WHITESPACE)
+                  "import sysconfig; print('lib/python3/dist-packages' if 'deb_system' in sysconfig.get_scheme_names() else sysconfig.get_path('platlib', 'posix_prefix', vars={'platbase': '', 'base': ''}).lstrip('/'))"
+                OUTPUT_VARIABLE GLSKIN_PYTHON_SITE_DEFAULT OUTPUT_STRIP_TRAILING_WHITESPACE)
+set(GLSKIN_PYTHON_INSTALL_DIR "${GLSKIN_PYTHON_SITE_DEFAULT}" CACHE STRING
+    "where `cmake --install` puts the Python module, relative to the prefix")
+set(GLSKIN_PYTHON_SITE "${GLSKIN_PYTHON_INSTALL_DIR}")
 install(TARGETS glskin_python LIBRARY DESTINATION ${GLSKIN_PYTHON_SITE})

@@ -118,6 +118,17 @@ for lib in re.findall(r"-l(\S+)", re.search(r"^Libs: (.*)$", pc, re.M).group(1))
         fail(f"glskin.pc links -l{lib}: no lib{lib}.so on this machine")
     needed.setdefault(package_of(so[0]), f"glskin.pc: -l{lib}")
 
+# The Python module: where Debian's python3 finds it once the package is installed under /usr, and NumPy,
+# which the module imports, among the run-time packages.
+modules_py = [f for f in files if re.fullmatch(r"/usr/lib/.*/glskin\.cpython-[^/]*\.so", f)]
+if len(modules_py) != 1:
+    fail(f"expected one Python module glskin.cpython-*.so under /usr/lib, found {modules_py}")
+search = run("/usr/bin/python3", "-c", "import sys; print('\\n'.join(sys.path))").split()
+if os.path.dirname(modules_py[0]) not in search:
+    fail(f"{modules_py[0]} is not on /usr/bin/python3's path ({', '.join(p for p in search if p.startswith('/usr'))})")
+needed.setdefault(package_of(os.path.dirname(run("/usr/bin/python3", "-c", "import numpy; print(numpy.__file__)").strip())),
+                  "the Python module imports numpy")
+
 missing = [f"{p} ({why})" for p, why in sorted(needed.items()) if not any(p in alts for alts in depends)]
 if missing:
     fail("Depends lacks " + "; ".join(missing) + f"\n  Depends: {fields['Depends']}")
