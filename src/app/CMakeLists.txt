@@ -16,10 +16,12 @@ add_executable(glskin
   render_plan.cpp
   render_frames.cpp
   frame_sinks.cpp
+  mask_sink.cpp
   shard.cpp
   orbit.cpp
   clip_overview.cpp
   annotations.cpp
+  frame_annotation.cpp
   interrupt.cpp
   batch_jobs.cpp
   batch_runner.cpp

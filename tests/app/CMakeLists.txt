@@ -337,6 +337,9 @@ if(Python3_FOUND)
     COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/batch_resume_check.py ${GLSKIN_BIN} ${CMAKE_SOURCE_DIR}
             ${CMAKE_CURRENT_BINARY_DIR}/batch_resume)
   set_tests_properties(app_batch_interrupted_resumed_and_sharded PROPERTIES TIMEOUT 300)
+  add_test(NAME app_batch_pose_jobs_share_their_model
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/batch_pose_check.py ${GLSKIN_BIN} ${TENTACLE}
+            ${CMAKE_SOURCE_DIR}/assets/humanoid.gltf ${CMAKE_CURRENT_BINARY_DIR}/batch_pose)
   add_test(NAME app_batch_failed_job_is_reported
     COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/batch_failure_check.py ${GLSKIN_BIN} ${TENTACLE}
             ${CMAKE_CURRENT_BINARY_DIR}/batch_failure)
@@ -399,10 +402,27 @@ if(Python3_FOUND)
   add_test(NAME app_render_annotations_match_independent_projection
     COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/annotations_check.py ${GLSKIN_BIN} ${TENTACLE}
             ${CMAKE_CURRENT_BINARY_DIR}/annotations)
+  # The "occluded" flag against a ray cast through the skinned triangles (tentacle from above and the side).
+  add_test(NAME app_render_annotations_occlusion_matches_ray_cast
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/occlusion_check.py ${GLSKIN_BIN} ${TENTACLE}
+            ${CMAKE_CURRENT_BINARY_DIR}/occlusion)
 endif()
 add_failure_cases(
   "annotations_with_crowd|--annotations describes one character|render^${TENTACLE}^--crowd^2^--annotations^${BAD_DIR}/a.json"
   "annotations_with_clips|write annotations per clip|render^${TENTACLE}^--clips^all^--annotations^${BAD_DIR}/a.json")
+
+# --id-mask: primitive ids of two quads written by the test, against their projected rectangles and the
+# colour frame's coverage; the id table; a batch job writes the same bytes.
+if(Python3_FOUND)
+  add_test(NAME app_render_id_mask_matches_projected_quads
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/mask_check.py ${GLSKIN_BIN}
+            ${CMAKE_CURRENT_BINARY_DIR}/id_mask)
+endif()
+add_failure_cases(
+  "id_mask_with_crowd|--id-mask draws one character's primitives: not with --crowd|render^${TENTACLE}^--crowd^2^--id-mask^${BAD_DIR}/m_%d.png"
+  "id_mask_with_clips|write id masks per clip|render^${TENTACLE}^--clips^all^--id-mask^${BAD_DIR}/m_%d.png"
+  "id_mask_without_number|--id-mask ${BAD_DIR}/m.png: rendering 3 frames needs a frame number|render^${TENTACLE}^--frames^3^--id-mask^${BAD_DIR}/m.png^--output^${BAD_DIR}/c_%d.png"
+  "id_mask_bad_pattern|--id-mask ${BAD_DIR}/m_%s.png: |render^${TENTACLE}^--id-mask^${BAD_DIR}/m_%s.png")
 
 # --depth: 16-bit millimetre depth of a quad at a known distance, perspective and orthographic.
 if(Python3_FOUND)
