@@ -25,27 +25,8 @@ void add_influences(glm::mat4& sum, const glm::u16vec4& joints, const glm::vec4&
 
 #if defined(__SSE2__)
 using detail::combine;
+using detail::joints_below;
 using detail::store3;
-
-// True when every joint index is below `size`, so the fast kernel needs no check per influence.
-// The saturating difference index − (size − 1) is nonzero exactly for an index ≥ size; eight
-// indices (two vertices) per step, about one instruction per vertex.
-inline bool joints_below(const std::vector<glm::u16vec4>& joints, size_t size) {
-  if (size == 0) return joints.empty();
-  if (size > 0xFFFF) return true;
-  const __m128i limit = _mm_set1_epi16(static_cast<short>(size - 1));
-  const glm::u16vec4* j = joints.data();
-  const size_t n = joints.size();
-  __m128i over = _mm_setzero_si128();
-  size_t v = 0;
-  for (; v + 2 <= n; v += 2)
-    over =
-        _mm_or_si128(over, _mm_subs_epu16(_mm_loadu_si128(reinterpret_cast<const __m128i*>(j + v)), limit));
-  if (v < n)
-    over =
-        _mm_or_si128(over, _mm_subs_epu16(_mm_loadl_epi64(reinterpret_cast<const __m128i*>(j + v)), limit));
-  return _mm_movemask_epi8(_mm_cmpeq_epi8(over, _mm_setzero_si128())) == 0xFFFF;
-}
 
 // m (+)= Σ w_i · palette[j_i], one register per matrix column; the joints are known to be in range.
 // A zero weight is multiplied in rather than skipped: 0 · m adds nothing to a finite palette, and

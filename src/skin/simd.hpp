@@ -7,6 +7,7 @@
 
 #include <cmath>
 #include <limits>
+#include <vector>
 
 #if defined(__SSE2__)
 #include <emmintrin.h>
@@ -76,6 +77,26 @@ inline __m128 combine(const __m128 c[4], float x, float y, float z) {
   return _mm_add_ps(_mm_add_ps(_mm_add_ps(_mm_mul_ps(c[0], _mm_set1_ps(x)), _mm_mul_ps(c[1], _mm_set1_ps(y))),
                                _mm_mul_ps(c[2], _mm_set1_ps(z))),
                     c[3]);
+}
+
+// True when every joint index is below `size`, so the fast kernel needs no check per influence.
+// The saturating difference index − (size − 1) is nonzero exactly for an index ≥ size; eight
+// indices (two vertices) per step, about one instruction per vertex.
+inline bool joints_below(const std::vector<glm::u16vec4>& joints, size_t size) {
+  if (size == 0) return joints.empty();
+  if (size > 0xFFFF) return true;
+  const __m128i limit = _mm_set1_epi16(static_cast<short>(size - 1));
+  const glm::u16vec4* j = joints.data();
+  const size_t n = joints.size();
+  __m128i over = _mm_setzero_si128();
+  size_t v = 0;
+  for (; v + 2 <= n; v += 2)
+    over =
+        _mm_or_si128(over, _mm_subs_epu16(_mm_loadu_si128(reinterpret_cast<const __m128i*>(j + v)), limit));
+  if (v < n)
+    over =
+        _mm_or_si128(over, _mm_subs_epu16(_mm_loadl_epi64(reinterpret_cast<const __m128i*>(j + v)), limit));
+  return _mm_movemask_epi8(_mm_cmpeq_epi8(over, _mm_setzero_si128())) == 0xFFFF;
 }
 
 // transform_normal with the matrix's columns in registers.

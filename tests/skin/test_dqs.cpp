@@ -160,3 +160,81 @@ TEST(DqsTwist, DqsKeepsTheCrossSectionWhereLbsCollapses) {
 }
 
 }  // namespace
+
+namespace {
+
+// Many vertices on random rigid joints (some quaternions on the other hemisphere, some vertices with a zero
+// first weight, a vertex count that is not a multiple of four) against Kavan's blend computed here in
+// double from the joints' own rotations and translations: exercises the four-vertex kernel and its
+// per-vertex fallback alike.
+TEST(Dqs, ManyVerticesMatchTheDoubleReference) {
+  uint32_t state = 12345u;
+  const auto next = [&](double lo, double hi) {
+    state = state * 1664525u + 1013904223u;
+    return lo + (hi - lo) * static_cast<double>(state >> 8) / 16777216.0;
+  };
+  const int joints = 12;
+  std::vector<glm::dquat> rotation(joints);
+  std::vector<glm::dvec3> translation(joints);
+  std::vector<glm::mat4> palette(joints);
+  for (int j = 0; j < joints; ++j) {
+    const glm::dvec3 axis = glm::normalize(glm::dvec3(next(-1, 1), next(-1, 1), next(-1, 1)));
+    rotation[j] = glm::angleAxis(next(-3.0, 3.0), axis);
+    translation[j] = glm::dvec3(next(-2, 2), next(-2, 2), next(-2, 2));
+    glm::dmat4 m = glm::mat4_cast(rotation[j]);
+    m[3] = glm::dvec4(translation[j], 1.0);
+    palette[j] = glm::mat4(m);
+  }
+  scene::Primitive prim;
+  const int count = 1003;
+  for (int v = 0; v < count; ++v) {
+    prim.positions.emplace_back(next(-1, 1), next(-1, 1), next(-1, 1));
+    prim.normals.push_back(glm::normalize(glm::vec3(next(-1, 1), next(-1, 1), next(-1, 1))));
+    glm::u16vec4 j;
+    glm::vec4 w;
+    for (int i = 0; i < 4; ++i) {
+      j[i] = static_cast<uint16_t>(next(0, joints - 0.001));
+      w[i] = static_cast<float>(next(0.05, 1.0));
+    }
+    if (v % 7 == 3) w.x = 0.0f;  // the pivot is the second influence
+    if (v % 5 == 1) w.w = 0.0f;
+    prim.joints0.push_back(j);
+    prim.weights0.push_back(w / (w.x + w.y + w.z + w.w));
+  }
+  std::vector<glm::vec3> pos, nrm;
+  skin::skin_primitive_dqs(prim, palette, {}, pos, &nrm);
+  ASSERT_EQ(pos.size(), static_cast<size_t>(count));
+  for (int v = 0; v < count; ++v) {
+    glm::dquat real(0, 0, 0, 0), dual(0, 0, 0, 0), pivot(0, 0, 0, 0);
+    bool have_pivot = false;
+    for (int i = 0; i < 4; ++i) {
+      double w = prim.weights0[v][i];
+      if (w == 0.0) continue;
+      const int j = prim.joints0[v][i];
+      if (!have_pivot) {
+        pivot = rotation[j];
+        have_pivot = true;
+      } else if (glm::dot(rotation[j], pivot) < 0.0) {
+        w = -w;
+      }
+      const glm::dquat d = 0.5 * glm::dquat(0.0, translation[j]) * rotation[j];
+      real = real + w * rotation[j];
+      dual = dual + w * d;
+    }
+    const double len = glm::length(real);
+    real = real / len;
+    dual = dual / len;
+    const glm::dvec3 t = 2.0 * glm::dvec3((dual * glm::conjugate(real)).x, (dual * glm::conjugate(real)).y,
+                                          (dual * glm::conjugate(real)).z);
+    const glm::dvec3 want = real * glm::dvec3(prim.positions[v]) + t;
+    const glm::dvec3 want_n = glm::normalize(real * glm::dvec3(prim.normals[v]));
+    expect_vec(pos[v], glm::vec3(want), 2e-5f);
+    expect_vec(nrm[v], glm::vec3(want_n), 2e-6f);
+    if (HasFailure()) {
+      ADD_FAILURE() << "vertex " << v;
+      return;
+    }
+  }
+}
+
+}  // namespace
