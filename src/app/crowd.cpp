@@ -48,6 +48,7 @@ Crowd::Crowd(const scene::Asset& asset, int scene, const CrowdOptions& options)
   }
   for (int i = 0; i < count; ++i) {
     evaluators_.push_back(std::make_unique<anim::Evaluator>(asset));
+    evaluators_.back()->restrict_world(anim::render_nodes(asset));  // only palettes are read
     const int a = animations == 0 ? -1 : (options.all_animations ? i % animations : 0);
     animation_.push_back(a);
     // Offsets spread by the golden ratio, so neighbours are never in step.

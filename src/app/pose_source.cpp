@@ -101,6 +101,12 @@ std::string PoseSource::init(const scene::Asset& asset, int animation, const Par
   return {};
 }
 
+void PoseSource::restrict_world(std::vector<int> nodes) {
+  if (!evaluator_) return;
+  nodes.insert(nodes.end(), chain_.nodes.begin(), chain_.nodes.end());  // IK reads and writes its chain
+  evaluator_->restrict_world(nodes);
+}
+
 const anim::Pose& PoseSource::evaluate(float time) {
   if (evaluator_) {
     if (!ik_) return evaluator_->evaluate(animation_, time);

@@ -30,6 +30,11 @@ class PoseSource {
   // Allocates nothing after the first call.
   const anim::Pose& evaluate(float time);
 
+  // For a renderer: world matrices (and palettes) are then computed only for `nodes`, their ancestors and the
+  // IK chain; the other nodes' world matrices are stale. Call after init(). `pose` never calls it: it prints
+  // every node. Blends evaluate every node still.
+  void restrict_world(std::vector<int> nodes);
+
   bool blends() const { return blender_ != nullptr; }
   bool uses_ik() const { return ik_; }
   const anim::ik::Result& last_ik_result() const { return ik_result_; }

@@ -31,6 +31,8 @@ std::string make_render_plan(const RenderJob& job, const scene::Asset& asset, Re
     if (job.shard.selects(i)) plan.frames.push_back(i);
 
   if (std::string e = plan.poses.init(asset, plan.animation, job.options); !e.empty()) return e;
+  // The renderer, the annotations and file cameras read joints, mesh, camera and light nodes only.
+  plan.poses.restrict_world(anim::render_nodes(asset));
   plan.pointer_values = std::make_unique<anim::PointerEvaluator>(asset);
   plan.render = job.render;
   plan.orbit = job.orbit;
