@@ -14,12 +14,18 @@ namespace glskin::skin {
 
 struct LbsGroups {
   // Group k − 1 holds the vertices with k non-zero weights among JOINTS_0/WEIGHTS_0 (k = 1..4), ascending,
-  // and their k joints and weights packed in the file's influence order (k per vertex, back to back).
-  // A vertex with no weight at all is in none: it skins to the origin, as in skin_primitive.
+  // and the kernel's stream: per vertex, one entry naming it (`offset` = its byte offset v × 12 in the vertex
+  // arrays), then its k influences in the file's influence order (`offset` = the joint's palette matrix's
+  // byte offset, joint × 64, beside its weight). Byte offsets, so the loads add them to the arrays' addresses
+  // without an index computation, one pointer walks the whole group. A vertex with no weight at all is in
+  // none: it skins to the origin, as in skin_primitive.
+  struct Entry {
+    uint32_t offset;
+    float weight;  // 0 in a vertex's entry
+  };
   struct Group {
     std::vector<uint32_t> vertices;
-    std::vector<uint16_t> joints;
-    std::vector<float> weights;
+    std::vector<Entry> stream;  // (k + 1) entries per vertex
   };
   Group groups[4];
   std::vector<uint32_t> weightless;  // vertices with four zero weights
@@ -38,5 +44,12 @@ LbsGroups group_influences(const scene::Primitive& prim, size_t joint_count);
 void skin_primitive_grouped(const scene::Primitive& prim, const LbsGroups& groups,
                             const std::vector<glm::mat4>& palette, const std::vector<float>& morph_weights,
                             std::vector<glm::vec3>& positions, std::vector<glm::vec3>* normals);
+
+// The same with the baseline x86-64 kernel whatever the CPU (skin_primitive_grouped picks the AVX one where
+// the CPU has AVX): for tests that the two give the same values.
+void skin_primitive_grouped_baseline(const scene::Primitive& prim, const LbsGroups& groups,
+                                     const std::vector<glm::mat4>& palette,
+                                     const std::vector<float>& morph_weights,
+                                     std::vector<glm::vec3>& positions, std::vector<glm::vec3>* normals);
 
 }  // namespace glskin::skin

@@ -107,10 +107,17 @@ inline __m128 transform_normal(const __m128 c[4], float nx, float ny, float nz) 
   const __m128 x = cross3_shuffled(c1_yzx, c1_zxy, c2_yzx, c2_zxy);
   const __m128 y = cross3_shuffled(c2_yzx, c2_zxy, c0_yzx, c0_zxy);
   const __m128 z = cross3_shuffled(c0_yzx, c0_zxy, c1_yzx, c1_zxy);
-  __m128 r = _mm_add_ps(_mm_add_ps(_mm_mul_ps(x, _mm_set1_ps(nx)), _mm_mul_ps(y, _mm_set1_ps(ny))),
-                        _mm_mul_ps(z, _mm_set1_ps(nz)));
-  if (dot3(c[0], x) < 0.0f) r = _mm_xor_ps(r, _mm_set1_ps(-0.0f));
-  return normalize3(r);
+  const __m128 r = _mm_add_ps(_mm_add_ps(_mm_mul_ps(x, _mm_set1_ps(nx)), _mm_mul_ps(y, _mm_set1_ps(ny))),
+                              _mm_mul_ps(z, _mm_set1_ps(nz)));
+  // |r|² and det = c0 · (c1 × c2) in one horizontal sum: lanes (rr.x + rr.z) + (rr.y + rr.w) and the same
+  // for det (lane 3 of both products is 0: affine columns, cross products of them). The length gets det's
+  // sign (a mirrored matrix flips the normal), raised to the smallest denormal so that 0 stays 0.
+  const __m128 rr = _mm_mul_ps(r, r), dd = _mm_mul_ps(c[0], x);
+  const __m128 s = _mm_add_ps(_mm_unpacklo_ps(rr, dd), _mm_unpackhi_ps(rr, dd));  // rr.x+rr.z, dd.x+dd.z, ...
+  const __m128 sums = _mm_add_ps(s, _mm_movehl_ps(s, s));                         // |r|², det, ...
+  const __m128 len = _mm_max_ss(_mm_sqrt_ss(sums), _mm_set_ss(std::numeric_limits<float>::denorm_min()));
+  const __m128 det_sign = _mm_and_ps(_mm_shuffle_ps(sums, sums, _MM_SHUFFLE(1, 1, 1, 1)), _mm_set1_ps(-0.0f));
+  return _mm_div_ps(r, _mm_xor_ps(_mm_shuffle_ps(len, len, _MM_SHUFFLE(0, 0, 0, 0)), det_sign));
 }
 #endif
 

@@ -3,6 +3,8 @@
 #include "skin/lbs_grouped.hpp"
 
 #include <gtest/gtest.h>
+
+#include <cstring>
 #include <glm/gtc/matrix_transform.hpp>
 
 #include <cmath>
@@ -267,6 +269,11 @@ TEST(LbsGrouped, EveryInfluenceCountMatchesSkinPrimitiveAndTheDoubleReference) {
   skin_primitive(prim, palette, {}, want_p, &want_n);
   skin_primitive_grouped(prim, groups, palette, {}, got_p, &got_n);
   skin_primitive_grouped(prim, groups, palette, {}, got_only, nullptr);
+  // The baseline kernel (the AVX one runs above where the CPU has AVX) gives the same bits.
+  std::vector<glm::vec3> base_p, base_n;
+  skin::skin_primitive_grouped_baseline(prim, groups, palette, {}, base_p, &base_n);
+  ASSERT_EQ(0, std::memcmp(base_p.data(), got_p.data(), got_p.size() * sizeof(glm::vec3)));
+  ASSERT_EQ(0, std::memcmp(base_n.data(), got_n.data(), got_n.size() * sizeof(glm::vec3)));
   ASSERT_EQ(got_p.size(), want_p.size());
   ASSERT_EQ(got_n.size(), want_n.size());
   for (size_t v = 0; v < want_p.size(); ++v) {
