@@ -201,6 +201,26 @@ Evaluator::Evaluator(const scene::Asset& asset) : asset_(asset) {
     }
     ranges.generic.end = static_cast<int>(channels_.size());
     ranges.vec3.end = static_cast<int>(vec3_channels_.size());
+    // Runs of one timeline: the channels sorted by timeline (stable), unless two of them drive the same
+    // floats (invalid glTF, but then the later one must still win, so the order stays).
+    {
+      const auto first = vec3_channels_.begin() + ranges.vec3.begin, last = vec3_channels_.end();
+      std::vector<int> outs;
+      for (auto c = first; c != last; ++c) outs.push_back(c->out);
+      std::sort(outs.begin(), outs.end());
+      if (std::adjacent_find(outs.begin(), outs.end()) == outs.end())
+        std::stable_sort(first, last, [](const LinearChannel& a, const LinearChannel& b) {
+          return a.timeline < b.timeline;
+        });
+      ranges.vec3_runs.begin = static_cast<int>(vec3_runs_.size());
+      for (int i = ranges.vec3.begin; i < ranges.vec3.end;) {
+        int j = i + 1;
+        while (j < ranges.vec3.end && vec3_channels_[j].timeline == vec3_channels_[i].timeline) ++j;
+        vec3_runs_.push_back({vec3_channels_[i].timeline, i, j});
+        i = j;
+      }
+      ranges.vec3_runs.end = static_cast<int>(vec3_runs_.size());
+    }
     ranges.rotation.end = static_cast<int>(rotation_channels_.size());
     ranges.rotation_sets.begin = static_cast<int>(rotation_sets_.size());
     for (int i = ranges.rotation.begin; i < ranges.rotation.end; i += 4) {
@@ -290,26 +310,37 @@ GLSKIN_HOT void Evaluator::sample_local(int animation, float time) {
   }
   const Timeline* lines = timelines_.data();
 
-  for (int i = ranges.vec3.begin; i < ranges.vec3.end; ++i) {
-    const LinearChannel& c = vec3_channels_[i];
-    const Timeline& line = lines[c.timeline];
-    float* out = local + c.out;
+  for (int r = ranges.vec3_runs.begin; r < ranges.vec3_runs.end; ++r) {
+    const Vec3Run& run = vec3_runs_[r];
+    const Timeline& line = lines[run.timeline];
+    const LinearChannel* c = vec3_channels_.data() + run.begin;
+    const LinearChannel* const end = vec3_channels_.data() + run.end;
     if (line.k < 0) {
-      for (int j = 0; j < 3; ++j) out[j] = c.values[3 * line.key + j];
+      const int at = 3 * line.key;
+      for (; c != end; ++c)
+        for (int j = 0; j < 3; ++j) local[c->out + j] = c->values[at + j];
       continue;
     }
-    const float* v = c.values + 3 * line.k;
+    const int at = 3 * line.k;
 #if defined(__SSE2__)
     // The three lanes at once, the same operations as below: a = v[0..3], b = v[3..5] from v[2..5] (both
     // loads stay inside the keys: k + 1 is a key); the fourth lane is not stored.
-    const __m128 a = _mm_loadu_ps(v), b2 = _mm_loadu_ps(v + 2);
-    const __m128 b = _mm_shuffle_ps(b2, b2, _MM_SHUFFLE(3, 3, 2, 1));
-    const __m128 r = _mm_add_ps(a, _mm_mul_ps(_mm_set1_ps(line.u), _mm_sub_ps(b, a)));
-    _mm_storel_pi(reinterpret_cast<__m64*>(out), r);
-    _mm_store_ss(out + 2, _mm_movehl_ps(r, r));
+    const __m128 u = _mm_set1_ps(line.u);
+    for (; c != end; ++c) {
+      const float* v = c->values + at;
+      float* out = local + c->out;
+      const __m128 a = _mm_loadu_ps(v), b2 = _mm_loadu_ps(v + 2);
+      const __m128 b = _mm_shuffle_ps(b2, b2, _MM_SHUFFLE(3, 3, 2, 1));
+      const __m128 r = _mm_add_ps(a, _mm_mul_ps(u, _mm_sub_ps(b, a)));
+      _mm_storel_pi(reinterpret_cast<__m64*>(out), r);
+      _mm_store_ss(out + 2, _mm_movehl_ps(r, r));
+    }
 #else
     const float u = line.u;
-    for (int j = 0; j < 3; ++j) out[j] = v[j] + u * (v[j + 3] - v[j]);
+    for (; c != end; ++c) {
+      const float* v = c->values + at;
+      for (int j = 0; j < 3; ++j) local[c->out + j] = v[j] + u * (v[j + 3] - v[j]);
+    }
 #endif
   }
 

@@ -102,8 +102,13 @@ class Evaluator {
     int out[4];
     int lanes;
   };
+  // Consecutive vec3 channels [begin, end) on one timeline: its interval and fraction are read once for all
+  // of them (a baked clip keys every channel at the same times: one run per animation).
+  struct Vec3Run {
+    int timeline, begin, end;
+  };
   struct AnimationChannels {
-    Range generic, vec3, rotation, constant, timelines, rotation_sets;
+    Range generic, vec3, rotation, constant, timelines, rotation_sets, vec3_runs;
   };
 
   // A palette entry fed by a node's world matrix: palettes[skin][joint] = world × inverse_bind.
@@ -132,7 +137,8 @@ class Evaluator {
   std::vector<std::vector<int>> skin_joints_;  // per skin: joint node, -1 when out of range
   std::vector<Channel> channels_;              // valid channels not on a fast path below, back to back
   std::vector<Timeline> timelines_;
-  std::vector<LinearChannel> vec3_channels_;
+  std::vector<LinearChannel> vec3_channels_;  // per animation, in runs of one timeline (vec3_runs_)
+  std::vector<Vec3Run> vec3_runs_;
   std::vector<LinearChannel> rotation_channels_;
   std::vector<RotationSet> rotation_sets_;  // rotation_channels_ in sets of four, per animation
   std::vector<ConstantChannel> constant_channels_;
