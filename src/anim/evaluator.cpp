@@ -117,6 +117,9 @@ Evaluator::Evaluator(const scene::Asset& asset) : asset_(asset) {
       }
     }
   local_soa_.assign(static_cast<size_t>((node_count + 3) / 4) * 36, 0.0f);
+  trs_nodes_.reserve(static_cast<size_t>(node_count) + 3);  // build_steps() then allocates nothing
+  steps_.reserve(static_cast<size_t>(node_count));
+  palette_data_.resize(asset.skins.size());
 
   skin_begin_.push_back(0);
   for (const scene::Skin& skin : asset.skins) {
@@ -257,6 +260,7 @@ void Evaluator::select(int animation) {
     for (int i = animated_begin_[animation]; i < animated_begin_[animation + 1]; ++i)
       use_matrix_[animated_nodes_[i]] = 0;
   current_ = animation;
+  build_steps();
 }
 
 const Pose& Evaluator::evaluate(int animation, float time) {

@@ -117,8 +117,18 @@ class Evaluator {
     int inverse_bind;  // index into inverse_bind_
   };
 
+  // One node of the world pass, everything it needs named up front: built by build_steps() whenever the
+  // nodes (restrict_world) or their kind (a matrix node animated by the selected clip) change.
+  struct WorldStep {
+    int node;
+    int parent;  // -1: a root
+    int local;   // float offset of its R·S lane in local_soa_, or -1: the node's matrix instead
+    int uses_begin, uses_end;  // its palette entries in joint_uses_
+  };
+  void build_steps();
+
   void select(int animation);
-  // The local R·S matrices of every node into local_soa_ (evaluator_world.cpp).
+  // The local R·S matrices of the world pass's TRS nodes into local_soa_ (evaluator_world.cpp).
   void local_matrices();
   // World matrices in order_, and with `palettes` each joint's palette entries right after its world
   // matrix (while it is in registers): finish() = this with palettes, update_world() without.
@@ -152,10 +162,14 @@ class Evaluator {
   std::vector<JointUse> joint_uses_;      // by node, back to back: the palette entries a node feeds
   std::vector<int> joint_uses_begin_;     // per node, plus one past the end
   std::vector<JointUse> unbound_joints_;  // joints naming no node: identity × inverse bind
-  // Per block of 4 nodes (n / 4), the 9 entries of R·S (column c, row r at (3c + r) × 4), one lane per
-  // node (n % 4): structure of arrays, so four nodes' quaternions become matrices in one pass.
+  // Per block of 4 TRS nodes of the world pass (trs_nodes_[4b .. 4b + 3]), the 9 entries of R·S (column c,
+  // row r at (3c + r) × 4), one lane per node: structure of arrays, so four nodes' quaternions become
+  // matrices in one pass. A short last block repeats its last node.
   std::vector<float> local_soa_;
-  int current_ = -2;  // the animation pose_.local was last reset for
+  std::vector<int> trs_nodes_;
+  std::vector<WorldStep> steps_;          // world_order_ as the world pass walks it
+  std::vector<glm::mat4*> palette_data_;  // pose_.palettes[s].data(), refreshed by each world pass
+  int current_ = -2;                      // the animation pose_.local was last reset for
 };
 
 }  // namespace glskin::anim

@@ -55,6 +55,7 @@ void Evaluator::restrict_world(const std::vector<int>& nodes) {
   const int count = static_cast<int>(parent_.size());
   if (nodes.empty()) {
     world_order_ = order_;
+    build_steps();
     return;
   }
   std::vector<uint8_t> needed(count, 0);
@@ -63,6 +64,22 @@ void Evaluator::restrict_world(const std::vector<int>& nodes) {
   world_order_.clear();
   for (int n : order_)
     if (needed[n]) world_order_.push_back(n);
+  build_steps();
+}
+
+void Evaluator::build_steps() {
+  steps_.clear();
+  trs_nodes_.clear();
+  for (int n : world_order_) {
+    WorldStep step{n, parent_[n], -1, joint_uses_begin_[n], joint_uses_begin_[n + 1]};
+    if (!use_matrix_[n]) {
+      const int at = static_cast<int>(trs_nodes_.size());
+      step.local = (at / 4) * 36 + at % 4;
+      trs_nodes_.push_back(n);
+    }
+    steps_.push_back(step);
+  }
+  while (trs_nodes_.size() % 4 != 0) trs_nodes_.push_back(trs_nodes_.back());
 }
 
 const Pose& Evaluator::finish_from(const std::vector<scene::Transform>& local) {
@@ -84,27 +101,21 @@ GLSKIN_HOT void Evaluator::local_matrices() {
   static_assert(sizeof(scene::Transform) == 10 * sizeof(float));
   static_assert(offsetof(scene::Transform, rotation) == 3 * sizeof(float) &&
                 offsetof(scene::Transform, scale) == 7 * sizeof(float));
-  const int count = static_cast<int>(pose_.local.size());
-#if defined(__SSE2__)
   const scene::Transform* local = pose_.local.data();
-  // Every block (the world pass may read any node); a short last block reads identity transforms for its
-  // empty lanes.
-  scene::Transform tail[4];
-  for (int block = 0; 4 * block < count; ++block) {
-    const int base = 4 * block;
-    const scene::Transform* t = local + base;
-    if (base + 4 > count) {
-      std::copy(local + base, local + count, tail);
-      t = tail;
-    }
+  const int* nodes = trs_nodes_.data();
+  const int blocks = static_cast<int>(trs_nodes_.size()) / 4;
+#if defined(__SSE2__)
+  for (int block = 0; block < blocks; ++block) {
+    const int* n4 = nodes + 4 * block;
+    const scene::Transform &t0 = local[n4[0]], &t1 = local[n4[1]], &t2 = local[n4[2]], &t3 = local[n4[3]];
     float* soa = local_soa_.data() + 36 * block;
     // (x, y, z, w) per node, and (w, sx, sy, sz) from the rotation's last float on (16 bytes that end
     // where the transform ends), each transposed to one register per component.
-    __m128 x = _mm_loadu_ps(&t[0].rotation.x), y = _mm_loadu_ps(&t[1].rotation.x),
-           z = _mm_loadu_ps(&t[2].rotation.x), w = _mm_loadu_ps(&t[3].rotation.x);
+    __m128 x = _mm_loadu_ps(&t0.rotation.x), y = _mm_loadu_ps(&t1.rotation.x),
+           z = _mm_loadu_ps(&t2.rotation.x), w = _mm_loadu_ps(&t3.rotation.x);
     _MM_TRANSPOSE4_PS(x, y, z, w);
-    __m128 w2 = _mm_loadu_ps(&t[0].rotation.w), sx = _mm_loadu_ps(&t[1].rotation.w),
-           sy = _mm_loadu_ps(&t[2].rotation.w), sz = _mm_loadu_ps(&t[3].rotation.w);
+    __m128 w2 = _mm_loadu_ps(&t0.rotation.w), sx = _mm_loadu_ps(&t1.rotation.w),
+           sy = _mm_loadu_ps(&t2.rotation.w), sz = _mm_loadu_ps(&t3.rotation.w);
     _MM_TRANSPOSE4_PS(w2, sx, sy, sz);
     // compose_trs_scalar, lane by lane: s = 2 / |q|² (0 for a zero quaternion), products (q_i q_j) s.
     const __m128 n = _mm_add_ps(_mm_add_ps(_mm_add_ps(_mm_mul_ps(x, x), _mm_mul_ps(y, y)), _mm_mul_ps(z, z)),
@@ -129,10 +140,10 @@ GLSKIN_HOT void Evaluator::local_matrices() {
   }
 #else
   float* soa = local_soa_.data();
-  for (int n = 0; n < count; ++n) {
-    const glm::mat4 m = compose_trs_scalar(pose_.local[n]);
+  for (int at = 0; at < 4 * blocks; ++at) {
+    const glm::mat4 m = compose_trs_scalar(local[nodes[at]]);
     for (int c = 0; c < 3; ++c)
-      for (int r = 0; r < 3; ++r) soa[(n / 4) * 36 + (3 * c + r) * 4 + n % 4] = m[c][r];
+      for (int r = 0; r < 3; ++r) soa[(at / 4) * 36 + (3 * c + r) * 4 + at % 4] = m[c][r];
   }
 #endif
 }
@@ -144,66 +155,80 @@ GLSKIN_HOT void Evaluator::world_pass(bool palettes) {
   const scene::Transform* local = pose_.local.data();
   const float* soa = local_soa_.data();
   const JointUse* uses = joint_uses_.data();
-  const int* uses_begin = joint_uses_begin_.data();
+  const glm::mat4* inverse_bind = inverse_bind_.data();
+  glm::mat4** palette = palette_data_.data();
+  for (size_t s = 0; s < palette_data_.size(); ++s) palette[s] = pose_.palettes[s].data();
 #if defined(__SSE2__)
   const __m128 xyz = _mm_castsi128_ps(_mm_set_epi32(0, -1, -1, -1));
   const __m128 w_one = _mm_set_ps(1.0f, 0.0f, 0.0f, 0.0f);
 #endif
-  for (int n : world_order_) {
-    const int p = parent_[n];
+  for (const WorldStep& step : steps_) {
+    const int n = step.node;
     float* out = &world[n][0][0];
-    if (use_matrix_[n] && p < 0) {
-      world[n] = asset_.nodes[n].matrix;
-    } else {
 #if defined(__SSE2__)
-      const float* pa = p >= 0 ? &world[p][0][0] : &kIdentity[0][0];
+    // The world matrix's columns stay in registers for the palette entries below.
+    __m128 r0, r1, r2, r3;
+    if (step.local < 0 && step.parent < 0) {
+      const float* m = &asset_.nodes[n].matrix[0][0];
+      r0 = _mm_loadu_ps(m);
+      r1 = _mm_loadu_ps(m + 4);
+      r2 = _mm_loadu_ps(m + 8);
+      r3 = _mm_loadu_ps(m + 12);
+    } else {
+      const float* pa = step.parent >= 0 ? &world[step.parent][0][0] : &kIdentity[0][0];
       const __m128 a0 = _mm_loadu_ps(pa), a1 = _mm_loadu_ps(pa + 4), a2 = _mm_loadu_ps(pa + 8),
                    a3 = _mm_loadu_ps(pa + 12);
-      if (use_matrix_[n]) {
-        affine_mul_columns(a0, a1, a2, a3, &asset_.nodes[n].matrix[0][0], out);
-      } else {
-        // parent × (R·S | t): the R·S entries broadcast from this node's lane of its block.
-        const float* m = soa + (n >> 2) * 36 + (n & 3);
-        for (int c = 0; c < 3; ++c) {
-          const __m128 sum = _mm_add_ps(
-              _mm_add_ps(_mm_mul_ps(a0, _mm_set1_ps(m[12 * c])), _mm_mul_ps(a1, _mm_set1_ps(m[12 * c + 4]))),
-              _mm_mul_ps(a2, _mm_set1_ps(m[12 * c + 8])));
-          _mm_storeu_ps(out + 4 * c, _mm_and_ps(sum, xyz));
-        }
-        const glm::vec3& t = local[n].translation;
-        const __m128 sum = _mm_add_ps(
-            _mm_add_ps(_mm_add_ps(_mm_mul_ps(a0, _mm_set1_ps(t.x)), _mm_mul_ps(a1, _mm_set1_ps(t.y))),
-                       _mm_mul_ps(a2, _mm_set1_ps(t.z))),
-            a3);
-        _mm_storeu_ps(out + 12, _mm_or_ps(_mm_and_ps(sum, xyz), w_one));
-      }
+      // parent × (R·S | t), the R·S entries broadcast from this node's lane, or parent × its matrix; as
+      // affine_mul: the w lanes 0, and 1 in column 3.
+      const float* m = step.local >= 0 ? soa + step.local : &asset_.nodes[n].matrix[0][0];
+      const int stride = step.local >= 0 ? 4 : 1;  // the distance between a column's rows
+      const int column = step.local >= 0 ? 12 : 4;
+      const auto product = [&](const float* c) {
+        return _mm_and_ps(
+            _mm_add_ps(_mm_add_ps(_mm_mul_ps(a0, _mm_set1_ps(c[0])), _mm_mul_ps(a1, _mm_set1_ps(c[stride]))),
+                       _mm_mul_ps(a2, _mm_set1_ps(c[2 * stride]))),
+            xyz);
+      };
+      r0 = product(m);
+      r1 = product(m + column);
+      r2 = product(m + 2 * column);
+      const float* t = step.local >= 0 ? &local[n].translation.x : m + 12;
+      r3 = _mm_or_ps(_mm_and_ps(_mm_add_ps(_mm_add_ps(_mm_add_ps(_mm_mul_ps(a0, _mm_set1_ps(t[0])),
+                                                                 _mm_mul_ps(a1, _mm_set1_ps(t[1]))),
+                                                      _mm_mul_ps(a2, _mm_set1_ps(t[2]))),
+                                           a3),
+                                xyz),
+                     w_one);
+    }
+    _mm_storeu_ps(out, r0);
+    _mm_storeu_ps(out + 4, r1);
+    _mm_storeu_ps(out + 8, r2);
+    _mm_storeu_ps(out + 12, r3);
+    if (!palettes) continue;
+    for (int u = step.uses_begin; u < step.uses_end; ++u) {
+      const JointUse& use = uses[u];
+      affine_mul_columns(r0, r1, r2, r3, &inverse_bind[use.inverse_bind][0][0],
+                         &palette[use.skin][use.joint][0][0]);
+    }
 #else
+    if (step.local < 0 && step.parent < 0) {
+      world[n] = asset_.nodes[n].matrix;
+    } else {
       glm::mat4 b = asset_.nodes[n].matrix;
-      if (!use_matrix_[n]) {
+      if (step.local >= 0) {
         b = glm::mat4(1.0f);
         for (int c = 0; c < 3; ++c)
-          for (int r = 0; r < 3; ++r) b[c][r] = soa[(n / 4) * 36 + (3 * c + r) * 4 + n % 4];
+          for (int r = 0; r < 3; ++r) b[c][r] = soa[step.local + (3 * c + r) * 4];
         b[3] = glm::vec4(local[n].translation, 1.0f);
       }
-      world[n] = affine_mul_scalar(p >= 0 ? world[p] : kIdentity, b);
-#endif
+      world[n] = affine_mul_scalar(step.parent >= 0 ? world[step.parent] : kIdentity, b);
     }
     if (!palettes) continue;
-    const int first = uses_begin[n], last = uses_begin[n + 1];
-    if (first == last) continue;
-#if defined(__SSE2__)
-    const __m128 w0 = _mm_loadu_ps(out), w1 = _mm_loadu_ps(out + 4), w2 = _mm_loadu_ps(out + 8),
-                 w3 = _mm_loadu_ps(out + 12);
-#endif
-    for (int u = first; u < last; ++u) {
+    for (int u = step.uses_begin; u < step.uses_end; ++u) {
       const JointUse& use = uses[u];
-      const glm::mat4& inverse_bind = inverse_bind_[use.inverse_bind];
-#if defined(__SSE2__)
-      affine_mul_columns(w0, w1, w2, w3, &inverse_bind[0][0], &pose_.palettes[use.skin][use.joint][0][0]);
-#else
-      pose_.palettes[use.skin][use.joint] = affine_mul_scalar(world[n], inverse_bind);
-#endif
+      palette[use.skin][use.joint] = affine_mul_scalar(world[n], inverse_bind[use.inverse_bind]);
     }
+#endif
   }
   if (palettes)
     for (const JointUse& use : unbound_joints_)
