@@ -236,6 +236,8 @@ Evaluator::Evaluator(const scene::Asset& asset) : asset_(asset) {
         set.arcs[l] = c.arcs;
         set.out[l] = c.out;
       }
+      set.shared = set.timeline[0] == set.timeline[1] && set.timeline[0] == set.timeline[2] &&
+                   set.timeline[0] == set.timeline[3];
       rotation_sets_.push_back(set);
     }
     ranges.rotation_sets.end = static_cast<int>(rotation_sets_.size());
@@ -367,15 +369,30 @@ GLSKIN_HOT void Evaluator::sample_local(int animation, float time) {
   // A set (rotation_sets_) of 1..3 channels repeats its last channel in the spare lanes.
   for (int r = ranges.rotation_sets.begin; r < ranges.rotation_sets.end; ++r) {
     const RotationSet& c = rotation_sets_[r];
-    const Timeline &l0 = lines[c.timeline[0]], &l1 = lines[c.timeline[1]], &l2 = lines[c.timeline[2]],
-                   &l3 = lines[c.timeline[3]];
-    if ((l0.k | l1.k | l2.k | l3.k) < 0) {  // a clamped lane: the set by the scalar code
+    if (c.lanes == 1) {  // one channel: the scalar code costs less than four lanes
+      sample_rotation_scalar(c.values[0], c.arcs[0], c.out[0], lines[c.timeline[0]], arcs, local);
+      continue;
+    }
+    // The four lanes' key intervals and fractions: read once when they share a timeline (the usual case).
+    int k0, k1, k2, k3;
+    __m128 u;
+    if (c.shared) {
+      const Timeline& l = lines[c.timeline[0]];
+      k0 = k1 = k2 = k3 = l.k;
+      u = _mm_set1_ps(l.u);
+    } else {
+      const Timeline &l0 = lines[c.timeline[0]], &l1 = lines[c.timeline[1]], &l2 = lines[c.timeline[2]],
+                     &l3 = lines[c.timeline[3]];
+      k0 = l0.k, k1 = l1.k, k2 = l2.k, k3 = l3.k;
+      u = _mm_setr_ps(l0.u, l1.u, l2.u, l3.u);
+    }
+    if ((k0 | k1 | k2 | k3) < 0) {  // a clamped lane: the set by the scalar code
       for (int l = 0; l < c.lanes; ++l)
         sample_rotation_scalar(c.values[l], c.arcs[l], c.out[l], lines[c.timeline[l]], arcs, local);
       continue;
     }
-    const float *a0 = c.values[0] + 4 * l0.k, *a1 = c.values[1] + 4 * l1.k, *a2 = c.values[2] + 4 * l2.k,
-                *a3 = c.values[3] + 4 * l3.k;
+    const float *a0 = c.values[0] + 4 * k0, *a1 = c.values[1] + 4 * k1, *a2 = c.values[2] + 4 * k2,
+                *a3 = c.values[3] + 4 * k3;
     __m128 ax = _mm_loadu_ps(a0), ay = _mm_loadu_ps(a1), az = _mm_loadu_ps(a2), aw = _mm_loadu_ps(a3);
     _MM_TRANSPOSE4_PS(ax, ay, az, aw);
     __m128 bx = _mm_loadu_ps(a0 + 4), by = _mm_loadu_ps(a1 + 4), bz = _mm_loadu_ps(a2 + 4),
@@ -383,14 +400,13 @@ GLSKIN_HOT void Evaluator::sample_local(int animation, float time) {
     _MM_TRANSPOSE4_PS(bx, by, bz, bw);
     // The arcs: (angle, signed θ/sin θ) pairs of the four lanes, split into two registers.
     const __m128 arc01 =
-        _mm_loadh_pi(_mm_loadl_pi(_mm_setzero_ps(), reinterpret_cast<const __m64*>(arcs + c.arcs[0] + l0.k)),
-                     reinterpret_cast<const __m64*>(arcs + c.arcs[1] + l1.k));
+        _mm_loadh_pi(_mm_loadl_pi(_mm_setzero_ps(), reinterpret_cast<const __m64*>(arcs + c.arcs[0] + k0)),
+                     reinterpret_cast<const __m64*>(arcs + c.arcs[1] + k1));
     const __m128 arc23 =
-        _mm_loadh_pi(_mm_loadl_pi(_mm_setzero_ps(), reinterpret_cast<const __m64*>(arcs + c.arcs[2] + l2.k)),
-                     reinterpret_cast<const __m64*>(arcs + c.arcs[3] + l3.k));
+        _mm_loadh_pi(_mm_loadl_pi(_mm_setzero_ps(), reinterpret_cast<const __m64*>(arcs + c.arcs[2] + k2)),
+                     reinterpret_cast<const __m64*>(arcs + c.arcs[3] + k3));
     const __m128 angle = _mm_shuffle_ps(arc01, arc23, _MM_SHUFFLE(2, 0, 2, 0));
     const __m128 inv = _mm_shuffle_ps(arc01, arc23, _MM_SHUFFLE(3, 1, 3, 1));
-    const __m128 u = _mm_setr_ps(l0.u, l1.u, l2.u, l3.u);
     const __m128 v = _mm_sub_ps(one, u);
     const __m128 wa = _mm_mul_ps(_mm_mul_ps(v, _mm_andnot_ps(sign_bit, inv)), sinc(_mm_mul_ps(v, angle)));
     const __m128 wb = _mm_mul_ps(_mm_mul_ps(u, inv), sinc(_mm_mul_ps(u, angle)));

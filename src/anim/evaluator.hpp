@@ -101,6 +101,7 @@ class Evaluator {
     int arcs[4];
     int out[4];
     int lanes;
+    bool shared;  // all four lanes on one timeline
   };
   // Consecutive vec3 channels [begin, end) on one timeline: its interval and fraction are read once for all
   // of them (a baked clip keys every channel at the same times: one run per animation).
