@@ -180,25 +180,33 @@ GLSKIN_HOT void Evaluator::world_pass(bool palettes) {
                    a3 = _mm_loadu_ps(pa + 12);
       // parent × (R·S | t), the R·S entries broadcast from this node's lane, or parent × its matrix; as
       // affine_mul: the w lanes 0, and 1 in column 3.
-      const float* m = step.local >= 0 ? soa + step.local : &asset_.nodes[n].matrix[0][0];
-      const int stride = step.local >= 0 ? 4 : 1;  // the distance between a column's rows
-      const int column = step.local >= 0 ? 12 : 4;
-      const auto product = [&](const float* c) {
+      const auto column = [&](float x, float y, float z) {
         return _mm_and_ps(
-            _mm_add_ps(_mm_add_ps(_mm_mul_ps(a0, _mm_set1_ps(c[0])), _mm_mul_ps(a1, _mm_set1_ps(c[stride]))),
-                       _mm_mul_ps(a2, _mm_set1_ps(c[2 * stride]))),
+            _mm_add_ps(_mm_add_ps(_mm_mul_ps(a0, _mm_set1_ps(x)), _mm_mul_ps(a1, _mm_set1_ps(y))),
+                       _mm_mul_ps(a2, _mm_set1_ps(z))),
             xyz);
       };
-      r0 = product(m);
-      r1 = product(m + column);
-      r2 = product(m + 2 * column);
-      const float* t = step.local >= 0 ? &local[n].translation.x : m + 12;
-      r3 = _mm_or_ps(_mm_and_ps(_mm_add_ps(_mm_add_ps(_mm_add_ps(_mm_mul_ps(a0, _mm_set1_ps(t[0])),
-                                                                 _mm_mul_ps(a1, _mm_set1_ps(t[1]))),
-                                                      _mm_mul_ps(a2, _mm_set1_ps(t[2]))),
-                                           a3),
-                                xyz),
-                     w_one);
+      const auto translation = [&](const float* t) {
+        return _mm_or_ps(_mm_and_ps(_mm_add_ps(_mm_add_ps(_mm_add_ps(_mm_mul_ps(a0, _mm_set1_ps(t[0])),
+                                                                     _mm_mul_ps(a1, _mm_set1_ps(t[1]))),
+                                                          _mm_mul_ps(a2, _mm_set1_ps(t[2]))),
+                                               a3),
+                                    xyz),
+                         w_one);
+      };
+      if (step.local >= 0) {
+        const float* m = soa + step.local;  // entry (column c, row r) at (3c + r) × 4
+        r0 = column(m[0], m[4], m[8]);
+        r1 = column(m[12], m[16], m[20]);
+        r2 = column(m[24], m[28], m[32]);
+        r3 = translation(&local[n].translation.x);
+      } else {
+        const float* m = &asset_.nodes[n].matrix[0][0];
+        r0 = column(m[0], m[1], m[2]);
+        r1 = column(m[4], m[5], m[6]);
+        r2 = column(m[8], m[9], m[10]);
+        r3 = translation(m + 12);
+      }
     }
     _mm_storeu_ps(out, r0);
     _mm_storeu_ps(out + 4, r1);
