@@ -225,6 +225,16 @@ Evaluator::Evaluator(const scene::Asset& asset) : asset_(asset) {
       ranges.vec3_runs.end = static_cast<int>(vec3_runs_.size());
     }
     ranges.rotation.end = static_cast<int>(rotation_channels_.size());
+    {  // sets of one timeline where possible: the channels sorted by timeline (as the vec3 runs)
+      const auto first = rotation_channels_.begin() + ranges.rotation.begin, last = rotation_channels_.end();
+      std::vector<int> outs;
+      for (auto c = first; c != last; ++c) outs.push_back(c->out);
+      std::sort(outs.begin(), outs.end());
+      if (std::adjacent_find(outs.begin(), outs.end()) == outs.end())
+        std::stable_sort(first, last, [](const LinearChannel& a, const LinearChannel& b) {
+          return a.timeline < b.timeline;
+        });
+    }
     ranges.rotation_sets.begin = static_cast<int>(rotation_sets_.size());
     for (int i = ranges.rotation.begin; i < ranges.rotation.end; i += 4) {
       RotationSet set{};
@@ -238,6 +248,18 @@ Evaluator::Evaluator(const scene::Asset& asset) : asset_(asset) {
       }
       set.shared = set.timeline[0] == set.timeline[1] && set.timeline[0] == set.timeline[2] &&
                    set.timeline[0] == set.timeline[3];
+      if (set.shared) {
+        const int keys = timelines_[set.timeline[0]].last + 1;
+        set.keys = static_cast<int>(set_keys_.size());
+        set.arc_soa = static_cast<int>(set_arcs_.size());
+        for (int k = 0; k < keys; ++k)
+          for (int j = 0; j < 4; ++j)
+            for (int l = 0; l < 4; ++l) set_keys_.push_back(set.values[l][4 * k + j]);
+        for (int k = 0; k + 1 < keys; ++k) {
+          for (int l = 0; l < 4; ++l) set_arcs_.push_back(arcs_[set.arcs[l] + k].angle);
+          for (int l = 0; l < 4; ++l) set_arcs_.push_back(arcs_[set.arcs[l] + k].signed_inv_sinc);
+        }
+      }
       rotation_sets_.push_back(set);
     }
     ranges.rotation_sets.end = static_cast<int>(rotation_sets_.size());
@@ -391,22 +413,34 @@ GLSKIN_HOT void Evaluator::sample_local(int animation, float time) {
         sample_rotation_scalar(c.values[l], c.arcs[l], c.out[l], lines[c.timeline[l]], arcs, local);
       continue;
     }
-    const float *a0 = c.values[0] + 4 * k0, *a1 = c.values[1] + 4 * k1, *a2 = c.values[2] + 4 * k2,
-                *a3 = c.values[3] + 4 * k3;
-    __m128 ax = _mm_loadu_ps(a0), ay = _mm_loadu_ps(a1), az = _mm_loadu_ps(a2), aw = _mm_loadu_ps(a3);
-    _MM_TRANSPOSE4_PS(ax, ay, az, aw);
-    __m128 bx = _mm_loadu_ps(a0 + 4), by = _mm_loadu_ps(a1 + 4), bz = _mm_loadu_ps(a2 + 4),
-           bw = _mm_loadu_ps(a3 + 4);
-    _MM_TRANSPOSE4_PS(bx, by, bz, bw);
-    // The arcs: (angle, signed θ/sin θ) pairs of the four lanes, split into two registers.
-    const __m128 arc01 =
-        _mm_loadh_pi(_mm_loadl_pi(_mm_setzero_ps(), reinterpret_cast<const __m64*>(arcs + c.arcs[0] + k0)),
-                     reinterpret_cast<const __m64*>(arcs + c.arcs[1] + k1));
-    const __m128 arc23 =
-        _mm_loadh_pi(_mm_loadl_pi(_mm_setzero_ps(), reinterpret_cast<const __m64*>(arcs + c.arcs[2] + k2)),
-                     reinterpret_cast<const __m64*>(arcs + c.arcs[3] + k3));
-    const __m128 angle = _mm_shuffle_ps(arc01, arc23, _MM_SHUFFLE(2, 0, 2, 0));
-    const __m128 inv = _mm_shuffle_ps(arc01, arc23, _MM_SHUFFLE(3, 1, 3, 1));
+    __m128 ax, ay, az, aw, bx, by, bz, bw, angle, inv;
+    if (c.shared) {  // structure of arrays already: key k's lanes side by side
+      const float* key = set_keys_.data() + c.keys + 16 * k0;
+      ax = _mm_loadu_ps(key), ay = _mm_loadu_ps(key + 4), az = _mm_loadu_ps(key + 8),
+      aw = _mm_loadu_ps(key + 12);
+      bx = _mm_loadu_ps(key + 16), by = _mm_loadu_ps(key + 20), bz = _mm_loadu_ps(key + 24),
+      bw = _mm_loadu_ps(key + 28);
+      const float* arc = set_arcs_.data() + c.arc_soa + 8 * k0;
+      angle = _mm_loadu_ps(arc);
+      inv = _mm_loadu_ps(arc + 4);
+    } else {
+      const float *a0 = c.values[0] + 4 * k0, *a1 = c.values[1] + 4 * k1, *a2 = c.values[2] + 4 * k2,
+                  *a3 = c.values[3] + 4 * k3;
+      ax = _mm_loadu_ps(a0), ay = _mm_loadu_ps(a1), az = _mm_loadu_ps(a2), aw = _mm_loadu_ps(a3);
+      _MM_TRANSPOSE4_PS(ax, ay, az, aw);
+      bx = _mm_loadu_ps(a0 + 4), by = _mm_loadu_ps(a1 + 4), bz = _mm_loadu_ps(a2 + 4),
+      bw = _mm_loadu_ps(a3 + 4);
+      _MM_TRANSPOSE4_PS(bx, by, bz, bw);
+      // The arcs: (angle, signed θ/sin θ) pairs of the four lanes, split into two registers.
+      const __m128 arc01 =
+          _mm_loadh_pi(_mm_loadl_pi(_mm_setzero_ps(), reinterpret_cast<const __m64*>(arcs + c.arcs[0] + k0)),
+                       reinterpret_cast<const __m64*>(arcs + c.arcs[1] + k1));
+      const __m128 arc23 =
+          _mm_loadh_pi(_mm_loadl_pi(_mm_setzero_ps(), reinterpret_cast<const __m64*>(arcs + c.arcs[2] + k2)),
+                       reinterpret_cast<const __m64*>(arcs + c.arcs[3] + k3));
+      angle = _mm_shuffle_ps(arc01, arc23, _MM_SHUFFLE(2, 0, 2, 0));
+      inv = _mm_shuffle_ps(arc01, arc23, _MM_SHUFFLE(3, 1, 3, 1));
+    }
     const __m128 v = _mm_sub_ps(one, u);
     const __m128 wa = _mm_mul_ps(_mm_mul_ps(v, _mm_andnot_ps(sign_bit, inv)), sinc(_mm_mul_ps(v, angle)));
     const __m128 wb = _mm_mul_ps(_mm_mul_ps(u, inv), sinc(_mm_mul_ps(u, angle)));

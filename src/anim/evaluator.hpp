@@ -102,6 +102,10 @@ class Evaluator {
     int out[4];
     int lanes;
     bool shared;  // all four lanes on one timeline
+    // When shared: float offsets into set_keys_ (per key, the four lanes' x, then y, z, w: 16 floats) and
+    // set_arcs_ (per key interval, the four angles, then the four signed θ/sin θ: 8 floats), so the lanes
+    // load without a transpose, as ozz-animation's SoA tracks.
+    int keys, arc_soa;
   };
   // Consecutive vec3 channels [begin, end) on one timeline: its interval and fraction are read once for all
   // of them (a baked clip keys every channel at the same times: one run per animation).
@@ -152,6 +156,7 @@ class Evaluator {
   std::vector<Vec3Run> vec3_runs_;
   std::vector<LinearChannel> rotation_channels_;
   std::vector<RotationSet> rotation_sets_;  // rotation_channels_ in sets of four, per animation
+  std::vector<float> set_keys_, set_arcs_;  // shared sets' keys and arcs, structure of arrays
   std::vector<ConstantChannel> constant_channels_;
   std::vector<RotationArc> arcs_;  // per LINEAR rotation channel, per key interval, back to back
   std::vector<AnimationChannels> animation_channels_;  // per animation: its ranges in the four lists

@@ -72,7 +72,9 @@ TEST(Compose, SimdTrsAndAffineProductEqualTheScalarForms) {
 // hemisphere, and a translation each, against sample() (the scalar slerp, arcs computed on the fly; the
 // scalar lerp) at forward, clamped and random times: bit for bit, so the Evaluator is as exact as
 // test_sample's RotationInterpolationIsSlerp says.
-TEST(Compose, SimdRotationsEqualTheScalarSampler) {
+// `shared`: every channel keyed at the same times, so the rotation sets take their structure-of-arrays
+// path (one timeline per set); otherwise each channel's keys are offset and every set gathers its lanes.
+void expect_simd_rotations_equal_the_scalar_sampler(bool shared) {
   scene::Asset asset;
   const int joints = 9;
   asset.nodes.resize(joints);
@@ -83,7 +85,7 @@ TEST(Compose, SimdRotationsEqualTheScalarSampler) {
     s.components = 4;
     glm::quat q(1, 0, 0, 0);
     for (int k = 0; k < 12; ++k) {
-      s.times.push_back(0.1f * k + 0.01f * j);
+      s.times.push_back(0.1f * k + (shared ? 0.0f : 0.01f * j));
       const float step = glm::radians(j % 3 == 0 ? r.next(60, 100) : r.next(3, 20));
       q = glm::normalize(q *
                          glm::angleAxis(step, glm::normalize(glm::vec3(r.next(-1, 1), 1, r.next(-1, 1)))));
@@ -123,6 +125,14 @@ TEST(Compose, SimdRotationsEqualTheScalarSampler) {
           << "t " << t << " joint " << j;
     }
   }
+}
+
+TEST(Compose, SimdRotationsEqualTheScalarSampler) {
+  expect_simd_rotations_equal_the_scalar_sampler(false);
+}
+
+TEST(Compose, SimdRotationsOnOneTimelineEqualTheScalarSampler) {
+  expect_simd_rotations_equal_the_scalar_sampler(true);
 }
 
 }  // namespace
