@@ -153,7 +153,8 @@ bool cpu_has_avx() {
 
 void skin_grouped(const scene::Primitive& prim, const LbsGroups& groups,
                   const std::vector<glm::mat4>& palette, const std::vector<float>& morph_weights,
-                  std::vector<glm::vec3>& positions, std::vector<glm::vec3>* normals, bool allow_avx) {
+                  std::vector<glm::vec3>& positions, std::vector<glm::vec3>* normals,
+                  [[maybe_unused]] bool allow_avx) {
   const size_t count = prim.positions.size();
 #if defined(__SSE2__)
   if (groups.usable && groups.vertex_count == count && groups.joint_count == palette.size() && count > 0) {
