@@ -16,6 +16,7 @@ add_executable(glskin
   render_plan.cpp
   render_frames.cpp
   frame_sinks.cpp
+  encode_worker.cpp
   shard.cpp
   orbit.cpp
   clip_overview.cpp

@@ -58,7 +58,7 @@ bool keep_missing(const RenderJob& job, const scene::Asset& asset, RenderPlan& p
   if (job.png_frames) {
     const std::vector<int> missing = missing_of(job.pattern);
     drawn.insert(drawn.end(), missing.begin(), missing.end());
-    kept.push_back(make_png_frames_sink(job.pattern, missing));
+    kept.push_back(make_png_frames_sink(job.pattern, missing, job.pipeline));
     if (count > 1 && job.contact_sheet && !job.shard.active() && absent(job.pattern.sheet())) {
       kept.push_back(make_contact_sheet_sink(job.pattern.sheet(), count));
       whole_run = true;

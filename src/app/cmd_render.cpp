@@ -6,11 +6,13 @@
 #include "app/interrupt.hpp"
 #include "app/model_options.hpp"
 #include "app/render_frames.hpp"
+#include "gpu/program_cache.hpp"
 #include "image/png_io.hpp"
 
 #include <unistd.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cstdio>
 #include <memory>
 #include <string>
@@ -18,6 +20,21 @@
 
 namespace glskin::app {
 namespace {
+
+using Clock = std::chrono::steady_clock;
+double seconds_since(Clock::time_point& start) {
+  const Clock::time_point now = Clock::now();
+  const double s = std::chrono::duration<double>(now - start).count();
+  start = now;
+  return s;
+}
+
+// Start-up, for --timings: model load (with the plans), context and GL table, the asset's upload (the
+// shader programs' build is gpu::program_cache_stats().build_s, not in it), and all of it together up to
+// the frame loop.
+struct StartupTimes {
+  double load_s = 0, context_s = 0, upload_s = 0, until_loop_s = 0;
+};
 
 void print_summary(const RenderJob& job, const RenderPlan& plan, const FrameSinks& sinks,
                    const HeadlessSession& session, const RenderStats& stats) {
@@ -36,20 +53,49 @@ void print_summary(const RenderJob& job, const RenderPlan& plan, const FrameSink
   }
   for (const auto& sink : sinks)
     if (std::string s = sink->summary(); !s.empty()) std::printf("%s\n", s.c_str());
-  const double n = std::max(frames, 1);
-  std::printf(
-      "%dx%d on %s: %.1f frames/s rendering (evaluate, draw, read back), %.1f ms/frame writing (PNG, sheet, "
-      "video)\n",
-      plan.render.width, plan.render.height, session.backend_name().c_str(),
-      frames / std::max(stats.evaluate_s + stats.draw_s + stats.read_s, 1e-9), 1000.0 * stats.write_s / n);
+  // The frame loop's wall clock: every stage, the writing and the first frame's shader compile included.
+  std::printf("%dx%d on %s: %.1f frames/s (frame loop, first frame to last file written%s)\n",
+              plan.render.width, plan.render.height, session.backend_name().c_str(),
+              frames / std::max(stats.loop_s, 1e-9), stats.pipelined ? ", pipelined" : "");
 }
 
-void print_timings(const RenderStats& stats) {
-  const double n = std::max(stats.frames_written, 1);
-  // GL queues the draw: part of its cost lands in the read back, which waits for it.
-  std::printf("per frame (ms): evaluate %.3f, draw %.3f, read back %.3f, write %.3f\n",
-              1000.0 * stats.evaluate_s / n, 1000.0 * stats.draw_s / n, 1000.0 * stats.read_s / n,
-              1000.0 * stats.write_s / n);
+// Where the time of a run goes. Per-frame figures are means over the frames after the first, on the
+// frame loop's thread; the PNG writer's on its own line (off the critical path when it has a thread).
+void print_timings(const RenderStats& stats, const StartupTimes& startup) {
+  const gpu::ProgramCacheStats& cache = gpu::program_cache_stats();
+  const std::string dir = gpu::program_cache_dir();
+  std::string cache_note;
+  if (dir.empty())
+    cache_note = "program cache off";
+  else if (cache.binary_formats == 0)
+    cache_note = "no program cache: the driver offers no binary format";
+  else
+    cache_note = std::to_string(cache.loaded) + " from the program cache, " + std::to_string(cache.compiled) +
+                 " compiled" + (cache.rejected > 0 ? ", " + std::to_string(cache.rejected) + " invalid ignored" : "") +
+                 "; " + dir;
+  std::printf(
+      "start-up (ms): load %.1f, context %.1f, shader programs %.1f (%d built: %s), upload %.1f, first frame "
+      "%.1f (llvmpipe compiles its shaders on the first draw); %.1f from the command's start to the first "
+      "frame drawn\n",
+      1e3 * startup.load_s, 1e3 * startup.context_s, 1e3 * cache.build_s, cache.loaded + cache.compiled,
+      cache_note.c_str(), 1e3 * startup.upload_s, 1e3 * stats.first_frame_s,
+      1e3 * (startup.until_loop_s + stats.first_frame_s));
+  const double n = std::max(stats.frames_written - 1, 1);
+  std::printf(
+      "per frame (ms): evaluate %.3f, skin upload %.3f, draw %.3f, resolve %.3f, read back %.3f, write %.3f\n",
+      1e3 * stats.evaluate_s / n, 1e3 * stats.upload_s / n, 1e3 * stats.draw_s / n, 1e3 * stats.resolve_s / n,
+      1e3 * stats.read_s / n, 1e3 * stats.write_s / n);
+  if (stats.sinks.encode_s > 0 || stats.sinks.write_s > 0) {
+    const double all = std::max(stats.frames_written, 1);
+    std::printf("PNG frames (ms per frame, %s): encode %.3f, file write %.3f\n",
+                stats.sinks.background ? "on the writer thread, beside the frame loop"
+                                       : "inside the loop's write",
+                1e3 * stats.sinks.encode_s / all, 1e3 * stats.sinks.write_s / all);
+  }
+  std::printf("frame loop: %d frames in %.3f s = %.1f frames/s (%s)\n", stats.frames_written, stats.loop_s,
+              stats.frames_written / std::max(stats.loop_s, 1e-9),
+              stats.pipelined ? "pipelined: pixel buffer ring, PNG writer thread"
+                              : "synchronous, each stage waited for");
 }
 
 }  // namespace
@@ -72,6 +118,9 @@ int run_render(const Args& args) {
   RenderJob job;
   if (std::string e = parse_render_job(opt, true, job); !e.empty()) return fail_usage("render", e);
 
+  StartupTimes startup;
+  const Clock::time_point command_start = Clock::now();
+  Clock::time_point t = command_start;
   scene::Asset asset;
   if (std::string e = load_model(job.model, asset, job.quiet, job.load); !e.empty())
     return fail_usage("render", e);
@@ -108,13 +157,19 @@ int run_render(const Args& args) {
   // Refuse before rendering anything, so a run never leaves half the frames replaced.
   if (std::string e = refuse_existing(outputs, job.overwrite); !e.empty()) return fail_usage("render", e);
 
+  startup.load_s = seconds_since(t);
   HeadlessSession session;
   if (std::string e = session.open(job.backend); !e.empty()) return fail_usage("render", e);
+  startup.context_s = seconds_since(t);
+  const double built_before = gpu::program_cache_stats().build_s;
   if (!job.quiet)
     std::fprintf(stderr, "backend: %s (%s)\n", session.backend_name().c_str(), session.gl_renderer().c_str());
   if (std::string e = session.renderer().upload(asset); !e.empty())
     return fail_usage("render", job.model + ": " + e);
+  startup.upload_s = seconds_since(t) - (gpu::program_cache_stats().build_s - built_before);
   if (std::string e = make_output_folders(outputs); !e.empty()) return fail_usage("render", e);
+  Clock::time_point loop_start = command_start;
+  startup.until_loop_s = seconds_since(loop_start);
 
   install_interrupt_handlers();
   int written = 0, planned = 0;
@@ -135,7 +190,7 @@ int run_render(const Args& args) {
       return interrupt_exit_code();
     }
     if (!job.quiet) print_summary(pass.job, pass.plan, pass.sinks, session, stats);
-    if (job.timings) print_timings(stats);
+    if (job.timings) print_timings(stats, startup);
   }
   if (job.all_clips) {
     if (std::string e = image::write_png(overview, clip_overview(rows)); !e.empty())

@@ -75,9 +75,12 @@ Crowd::~Crowd() {
   for (std::thread& t : workers_) t.join();
 }
 
+std::string Crowd::upload(gpu::Renderer& renderer) {
+  return renderer.upload_crowd(palettes_);
+}
+
 std::string Crowd::draw(gpu::Renderer& renderer, const gpu::Camera& camera,
                         const gpu::RenderOptions& options) {
-  if (std::string error = renderer.upload_crowd(palettes_); !error.empty()) return error;
   return renderer.draw_crowd(asset_, scene_, pose(0), instances(), joints_per_instance_, skin_begin_, camera,
                              options);
 }

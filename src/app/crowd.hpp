@@ -21,7 +21,7 @@ namespace glskin::app {
 // For `glskin render MODEL --crowd N [--crowd-spacing S] [--crowd-animations all]`, per frame:
 //   Crowd crowd(asset, scene, options);                      // once (allocates, starts the threads)
 //   gpu::frame_bounds over crowd.bounds(...);                // once, for the camera
-//   crowd.evaluate(t); crowd.draw(renderer, camera, render_options);   // every frame
+//   crowd.evaluate(t); crowd.upload(renderer); crowd.draw(renderer, camera, render_options);  // every frame
 // then read renderer.framebuffer() as for a single model.
 
 struct CrowdOptions {
@@ -49,8 +49,10 @@ class Crowd {
   // by the instance's grid offset (T(offset) × palette: the translation column plus the offset).
   void evaluate(float time);
 
-  // Uploads palettes() and draws the crowd with `renderer` (which must hold this asset's upload):
-  // Renderer::upload_crowd + draw_crowd. Returns "" or the reason.
+  // Uploads palettes() to `renderer` (which must hold this asset's upload): Renderer::upload_crowd.
+  // Returns "" or the reason.
+  std::string upload(gpu::Renderer& renderer);
+  // Draws the crowd from what upload() wrote: Renderer::draw_crowd. Returns "" or the reason.
   std::string draw(gpu::Renderer& renderer, const gpu::Camera& camera, const gpu::RenderOptions& options);
   // The whole grid's bounds over the clip (the model's animated bounds spread over the offsets), for
   // gpu::frame_bounds.

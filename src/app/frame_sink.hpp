@@ -25,6 +25,12 @@ struct FrameInfo {
   const std::vector<float>* depth = nullptr;
 };
 
+// Seconds a sink spent encoding images and writing files, summed over the run (for --timings).
+struct SinkTimings {
+  double encode_s = 0.0, write_s = 0.0;
+  bool background = false;  // spent on a worker thread of its own, off the frame loop's critical path
+};
+
 class FrameSink {
  public:
   virtual ~FrameSink() = default;
@@ -39,11 +45,15 @@ class FrameSink {
   virtual std::string summary() const { return {}; }
   // Whether frame() needs info.depth (a read back of the depth buffer per frame).
   virtual bool wants_depth() const { return false; }
+  // Adds what it spent encoding and writing (after finish()); sinks that do not say add nothing.
+  virtual void add_timings(SinkTimings&) const {}
 };
 
 // One PNG per frame of `frames`, named by the pattern with the frame's number (other frames handed to it
-// are not written).
-std::unique_ptr<FrameSink> make_png_frames_sink(const OutputPattern& pattern, const std::vector<int>& frames);
+// are not written). `background`: encoded and written on a worker thread (encode_worker.hpp; the same
+// files), finish() waits for them; else each frame() writes its file before it returns.
+std::unique_ptr<FrameSink> make_png_frames_sink(const OutputPattern& pattern, const std::vector<int>& frames,
+                                                bool background);
 
 // A contact sheet of up to 48 of the `frame_count` frames (evenly spread), each scaled into 256 x 256.
 std::unique_ptr<FrameSink> make_contact_sheet_sink(const std::string& path, int frame_count);

@@ -1,5 +1,7 @@
 #include "app/frame_sink.hpp"
 
+#include "app/encode_worker.hpp"
+
 #include "image/layout.hpp"
 #include "image/png_io.hpp"
 #include "video/video_writer.hpp"
@@ -37,17 +39,30 @@ class FrameSelection {
   std::vector<char> wanted_;  // by frame number
 };
 
+// Frames a background writer may hold queued: with the frame in the loop and the ones in the read-back
+// ring, at most this many + 3 frames of pixels are alive at once.
+constexpr int kQueuedPngFrames = 3;
+
 class PngFramesSink final : public FrameSink {
  public:
-  PngFramesSink(const OutputPattern& pattern, const std::vector<int>& frames) : selection_(pattern, frames) {}
+  PngFramesSink(const OutputPattern& pattern, const std::vector<int>& frames, bool background)
+      : selection_(pattern, frames), background_(background), writer_(background ? kQueuedPngFrames : 0) {}
   void outputs(std::vector<std::string>& paths) const override { selection_.outputs(paths); }
   std::string frame(const FrameInfo& info, const image::Image& rgba) override {
     if (!selection_.wants(info.index)) return {};
-    return image::write_png(selection_.path(info.index), rgba);
+    return writer_.submit(selection_.path(info.index), rgba);
+  }
+  std::string finish() override { return writer_.drain(); }
+  void add_timings(SinkTimings& t) const override {
+    t.encode_s += writer_.encode_s();
+    t.write_s += writer_.write_s();
+    t.background = t.background || background_;
   }
 
  private:
   FrameSelection selection_;
+  bool background_;
+  EncodeWorker writer_;  // last: destroyed (queued frames written, thread joined) first
 };
 
 // At most this many frames go on the contact sheet, evenly spread over the rendered ones.
@@ -143,9 +158,9 @@ std::unique_ptr<FrameSink> make_video_sink(const std::string& path, double fps, 
   return std::make_unique<VideoSink>(path, fps, crf, frame_count);
 }
 
-std::unique_ptr<FrameSink> make_png_frames_sink(const OutputPattern& pattern,
-                                                const std::vector<int>& frames) {
-  return std::make_unique<PngFramesSink>(pattern, frames);
+std::unique_ptr<FrameSink> make_png_frames_sink(const OutputPattern& pattern, const std::vector<int>& frames,
+                                                bool background) {
+  return std::make_unique<PngFramesSink>(pattern, frames, background);
 }
 
 std::unique_ptr<FrameSink> make_contact_sheet_sink(const std::string& path, int frame_count) {

@@ -1,5 +1,8 @@
 // The frame loop of a render job: per frame of the plan, evaluate the pose, draw, read back, and hand the
-// image to every sink. Shared by `glskin render` and `glskin batch`; stops after the current frame when
+// image to every sink. Pipelined (plan.pipelined, the default), frame n is read back through a ring of
+// pixel buffers while frame n + 1 is drawn (gpu/readback_ring.hpp), so the sinks get each frame one
+// iteration late, in the same order and with the same pixels; PNG frames are then encoded and written on
+// a worker thread (encode_worker.hpp). Shared by `glskin render` and `glskin batch`; stops after the current frame when
 // SIGINT/SIGTERM arrive (interrupt.hpp).
 #pragma once
 
@@ -33,8 +36,16 @@ std::string make_output_folders(const std::vector<std::string>& paths);
 struct RenderStats {
   int frames_written = 0;    // frames every sink took
   bool interrupted = false;  // stopped early by a signal (interrupt_signal())
-  // Seconds summed over the frames, per stage.
-  double evaluate_s = 0, draw_s = 0, read_s = 0, write_s = 0;
+  bool pipelined = false;    // read back through the ring (plan.pipelined and no sink wants depth)
+  // Seconds on the frame loop's thread per stage, summed over every frame but the first: evaluate (poses,
+  // crowd), skin upload (palettes), draw and MSAA resolve (submitting them; on the synchronous loop with
+  // plan.stage_timings also waiting for them), read back (waiting for the pixels and copying them, with
+  // unpremultiply), write (handing the frame to the sinks: the PNG encode and file write themselves unless
+  // a background writer does them, and the sinks' finish()).
+  double evaluate_s = 0, upload_s = 0, draw_s = 0, resolve_s = 0, read_s = 0, write_s = 0;
+  double first_frame_s = 0;  // the first frame's stages together (llvmpipe compiles shaders on its draw)
+  double loop_s = 0;         // the whole loop, wall clock, from the first evaluate to the sinks finished
+  SinkTimings sinks;         // the PNG encode and file write, wherever they ran
 };
 
 // Draws plan.frames with `session` (which must hold `asset`'s upload) and hands each to the sinks, then

@@ -57,7 +57,12 @@ CommandSpec make_spec() {
            "render only frames i with i mod N = K (K from 0; default GLSKIN_SHARD/GLSKIN_SHARDS): N "
            "shards together write exactly the frames of one run (no contact sheet)"},
           {"quiet", "", "print nothing but errors"},
-          {"timings", "", "print the mean cost per frame of each stage (evaluate, draw, read back, write)"},
+          {"timings", "",
+           "print where the time goes: start-up (load, context, shader compile, first frame) and per frame "
+           "(evaluate, skin upload, draw, MSAA resolve, read back, PNG encode, file write)"},
+          {"no-pipeline", "",
+           "draw, read back and write each frame in turn on one thread (default: read back through a ring "
+           "of pixel buffers and write PNGs on a worker thread; the same files)"},
           {"skinning", "lbs|dqs", "linear blend (default) or dual-quaternion skinning in the vertex shader"},
           {"crowd", "N", "draw N instances on a grid, each at its own time offset (one palette buffer)"},
           {"crowd-spacing", "S", "grid step of the crowd (default 1.5 x the model's width)"},
@@ -86,6 +91,7 @@ std::string parse_render_job(const ParsedArgs& opt, bool read_environment, Rende
   job.load = load_options(opt);
   job.quiet = opt.has("quiet");
   job.timings = opt.has("timings");
+  job.pipeline = !opt.has("no-pipeline");
   job.overwrite = opt.has("overwrite");
   job.contact_sheet = !opt.has("no-contact-sheet");
   job.animation = opt.value_or("animation", "");

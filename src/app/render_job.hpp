@@ -50,6 +50,9 @@ struct RenderJob {
 
   bool quiet = false;
   bool timings = false;  // print the per-stage cost of a frame
+  // Read back through a ring of pixel buffers and write PNGs on a worker thread (render_frames.hpp); false
+  // (--no-pipeline): each frame drawn, read and written in turn on one thread. The same files either way.
+  bool pipeline = true;
 
   // Every option as given: PoseSource reads the blend and IK ones from it.
   ParsedArgs options;

@@ -34,6 +34,8 @@ std::string make_render_plan(const RenderJob& job, const scene::Asset& asset, Re
   plan.pointer_values = std::make_unique<anim::PointerEvaluator>(asset);
   plan.render = job.render;
   plan.orbit = job.orbit;
+  plan.pipelined = job.pipeline;
+  plan.stage_timings = job.timings;
   if (job.crowd_mode) plan.crowd = std::make_unique<Crowd>(asset, plan.scene, job.crowd);
 
   const int height = plan.render.height;

@@ -32,6 +32,10 @@ struct RenderPlan {
   // KHR_animation_pointer values (file cameras here; materials and lights for the renderer) and node
   // visibility, sampled per frame.
   std::unique_ptr<anim::PointerEvaluator> pointer_values;
+  bool pipelined = true;  // job.pipeline: the frame loop reads frames back one frame late (PBO ring)
+  // job.timings: the synchronous loop (not pipelined) waits for the draw and for the resolve, so each
+  // stage's cost lands in its own figure instead of in the read back.
+  bool stage_timings = false;
 };
 
 // Resolves `job` against `asset` (loaded from job.model). Prints a warning about a file camera's aspect

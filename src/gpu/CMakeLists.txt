@@ -32,6 +32,8 @@ add_library(glskin_gpu STATIC
   shader.cpp
   framebuffer.cpp
   depth_readback.cpp
+  readback_ring.cpp
+  program_cache.cpp
   camera.cpp
   gpu_asset.cpp
   renderer.cpp

@@ -108,10 +108,14 @@ void Framebuffer::write_rgba(const std::vector<uint8_t>& rgba) {
 }
 
 void Framebuffer::read_rgba(std::vector<uint8_t>& rgba) const {
+  if (valid()) resolve();
+  read_resolved_rgba(rgba);
+}
+
+void Framebuffer::read_resolved_rgba(std::vector<uint8_t>& rgba) const {
   const size_t row = static_cast<size_t>(width_) * 4;
   rgba.resize(row * static_cast<size_t>(height_));
   if (!valid()) return;
-  resolve();
   gl_.BindFramebuffer(GL_READ_FRAMEBUFFER, resolved_fbo_);
   gl_.PixelStorei(GL_PACK_ALIGNMENT, 1);
   gl_.ReadPixels(0, 0, width_, height_, GL_RGBA, GL_UNSIGNED_BYTE, rgba.data());

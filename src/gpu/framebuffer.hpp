@@ -34,6 +34,8 @@ class Framebuffer {
   // Resolves, then reads RGBA8 pixels with rows top to bottom (GL's rows are bottom-up).
   // `rgba` is resized to width * height * 4; it allocates only when it grows.
   void read_rgba(std::vector<uint8_t>& rgba) const;
+  // The read alone, of what the last resolve() left (so a frame loop can time the two apart).
+  void read_resolved_rgba(std::vector<uint8_t>& rgba) const;
   // The reverse: replaces the picture with `rgba` (rows top to bottom, width * height * 4 bytes), so
   // what the CPU drew over a read-back frame (labels, joint names) reaches the window. Uploaded into a
   // texture and blitted into the multisampled framebuffer, whose samples it replicates, so the next

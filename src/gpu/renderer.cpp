@@ -206,6 +206,13 @@ std::string Renderer::draw(const scene::Asset& asset, int scene, const anim::Pos
   return draw_scene(asset, scene, pose, camera, options, nullptr);
 }
 
+void Renderer::upload_skins(const anim::Pose& pose) {
+  const auto& palettes = gpu_asset_.palettes();
+  for (size_t s = 0; s < palettes.size() && s < pose.palettes.size(); ++s)
+    write_palette(gl_, palettes[s], pose.palettes[s]);
+  skins_uploaded_ = &pose;
+}
+
 std::string Renderer::upload_crowd(const std::vector<glm::mat4>& palettes) {
   if (program_ == 0) return "upload_crowd before upload";
   if (static_cast<size_t>(crowd_palette_.capacity) < palettes.size()) {
@@ -246,11 +253,9 @@ std::string Renderer::draw_scene(const scene::Asset& asset, int scene, const ani
   gl_.DepthFunc(GL_LESS);
   gl_.CullFace(GL_BACK);
 
-  // Each skin's palette once per frame, before any draw reads it.
-  const auto& palettes = gpu_asset_.palettes();
-  for (size_t s = 0; crowd == nullptr && s < palettes.size() && s < pose.palettes.size(); ++s) {
-    write_palette(gl_, palettes[s], pose.palettes[s]);
-  }
+  // Each skin's palette once per frame, before any draw reads it (unless upload_skins just did).
+  if (crowd == nullptr && skins_uploaded_ != &pose) upload_skins(pose);
+  skins_uploaded_ = nullptr;
 
   // Per-frame uniforms go to each program variant when the frame first uses it (use_variant).
   const float aspect = static_cast<float>(options.width) / static_cast<float>(options.height);

@@ -58,6 +58,9 @@ class Renderer {
   // the reason nothing was drawn (no upload, bad size). Allocates nothing once the size is stable.
   std::string draw(const scene::Asset& asset, int scene, const anim::Pose& pose, const Camera& camera,
                    const RenderOptions& options);
+  // Writes `pose`'s skin palettes into their buffers, which draw() otherwise does first: a frame loop
+  // that times the upload apart calls this, then draw() with the same, unchanged pose, which skips it.
+  void upload_skins(const anim::Pose& pose);
 
   // A crowd (src/app/crowd.hpp): every instance's palettes in one array, instance-major,
   // `joints_per_instance` matrices per instance, skin s of an instance starting at skin_begin[s].
@@ -100,6 +103,7 @@ class Renderer {
   GLuint program_ = 0;
   GLuint white_texture_ = 0;
   GpuPalette crowd_palette_;
+  const anim::Pose* skins_uploaded_ = nullptr;  // upload_skins' pose, until the next draw
   // Blended primitives of the frame, (view depth, node, primitive): reused, no allocation once warm.
   struct BlendDraw {
     float depth;

@@ -1,5 +1,9 @@
 #include "gpu/shader.hpp"
 
+#include "gpu/program_cache.hpp"
+
+#include <chrono>
+
 namespace glskin::gpu {
 namespace {
 
@@ -26,9 +30,8 @@ std::string compile(const GlApi& gl, GLenum stage, const char* text, GLuint& sha
   return (stage == GL_VERTEX_SHADER ? "vertex shader: " : "fragment shader: ") + log;
 }
 
-}  // namespace
-
-std::string build_program(const GlApi& gl, const ProgramSource& source, GLuint& program) {
+// Compiles and links; `retrievable` asks the driver to keep the binary for the program cache.
+std::string compile_and_link(const GlApi& gl, const ProgramSource& source, bool retrievable, GLuint& program) {
   program = 0;
   if (source.vertex == nullptr) return "no vertex shader";
   GLuint vertex = 0;
@@ -47,6 +50,7 @@ std::string build_program(const GlApi& gl, const ProgramSource& source, GLuint& 
     gl.TransformFeedbackVaryings(linked, static_cast<GLsizei>(source.feedback_varyings.size()),
                                  source.feedback_varyings.data(), GL_INTERLEAVED_ATTRIBS);
   }
+  if (retrievable) gl.ProgramParameteri(linked, GL_PROGRAM_BINARY_RETRIEVABLE_HINT, GL_TRUE);
   gl.LinkProgram(linked);
   // Shaders can go once linked: the program keeps what it needs.
   gl.DeleteShader(vertex);
@@ -64,6 +68,33 @@ std::string build_program(const GlApi& gl, const ProgramSource& source, GLuint& 
   }
   program = linked;
   return "";
+}
+
+std::string build_or_load(const GlApi& gl, const ProgramSource& source, GLuint& program) {
+  program = 0;
+  const std::string folder = program_cache_dir();
+  if (source.vertex == nullptr || !program_cache_usable(gl, folder)) {
+    std::string error = compile_and_link(gl, source, false, program);
+    if (error.empty()) ++program_cache_stats().compiled;
+    return error;
+  }
+  const std::string key = program_cache_key(gl, source.vertex, source.fragment, source.feedback_varyings);
+  program = load_cached_program(gl, folder, key);
+  if (program != 0) return "";
+  if (std::string error = compile_and_link(gl, source, true, program); !error.empty()) return error;
+  ++program_cache_stats().compiled;
+  store_cached_program(gl, folder, key, program);  // a failure to store only means compiling next time
+  return "";
+}
+
+}  // namespace
+
+std::string build_program(const GlApi& gl, const ProgramSource& source, GLuint& program) {
+  const auto start = std::chrono::steady_clock::now();
+  std::string error = build_or_load(gl, source, program);
+  program_cache_stats().build_s +=
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return error;
 }
 
 }  // namespace glskin::gpu

@@ -1,5 +1,6 @@
 #include "image/atomic_file.hpp"
 
+#include <time.h>
 #include <unistd.h>
 
 #include <atomic>
@@ -19,6 +20,12 @@ struct Slot {
   char path[kPathMax];
 };
 Slot g_slots[kSlots];
+// Files being opened right now, and whether remove_temporaries_now() has begun: with a writer thread the
+// second Ctrl-C can land while another thread is inside fopen, so the handler waits for those opens and
+// no new one starts (seq_cst on both sides: either the opener sees `g_removing` and gives up, or the
+// remover sees the opener and waits until its slot lists the new file).
+std::atomic<int> g_opening{0};
+std::atomic<bool> g_removing{false};
 
 int claim_slot(const std::string& temporary) {
   if (temporary.size() >= kPathMax) return -1;
@@ -53,10 +60,22 @@ std::string AtomicFile::open(const std::string& path) {
   discard();
   path_ = path;
   temporary_ = temporary_name(path);
+  g_opening.fetch_add(1);
+  if (g_removing.load()) {
+    g_opening.fetch_sub(1);
+    return path + ": cannot write: the process is exiting";
+  }
+  // Listed before it exists, so a handler that runs after the fopen finds it.
+  slot_ = claim_slot(temporary_);
   errno = 0;
   file_ = std::fopen(temporary_.c_str(), "wb");
-  if (!file_) return path + ": cannot write: " + reason("fopen failed");
-  slot_ = claim_slot(temporary_);
+  const std::string why = file_ ? "" : reason("fopen failed");
+  g_opening.fetch_sub(1);
+  if (!file_) {
+    release_slot(slot_);
+    slot_ = -1;
+    return path + ": cannot write: " + why;
+  }
   return {};
 }
 
@@ -103,6 +122,13 @@ std::string write_file_atomic(const std::string& path, const void* data, size_t 
 }
 
 void remove_temporaries_now() {
+  g_removing.store(true);
+  // Bounded: if the handler interrupted an open on its own thread, that open never finishes (and, with the
+  // process exiting right after, never creates its file).
+  for (int i = 0; i < 2000 && g_opening.load() != 0; ++i) {
+    const timespec pause{0, 100000};  // 0.1 ms; nanosleep is async-signal-safe
+    ::nanosleep(&pause, nullptr);
+  }
   for (Slot& slot : g_slots)
     if (slot.state.load() == 2) ::unlink(slot.path);
 }

@@ -40,8 +40,9 @@ class AtomicFile {
 // Writes `size` bytes as the whole file `path` through an AtomicFile. Returns "" or the reason.
 std::string write_file_atomic(const std::string& path, const void* data, size_t size);
 
-// Unlinks every temporary an AtomicFile of this process holds open. Async-signal-safe (unlink(2) on
-// fixed buffers only): for the handler of a second Ctrl-C, which exits at once.
+// Unlinks every temporary an AtomicFile of this process holds open, after waiting (up to 0.2 s) for opens
+// under way on other threads; no AtomicFile opens after it. Async-signal-safe (lock-free atomics,
+// nanosleep, unlink(2) on fixed buffers): for the handler of a second Ctrl-C, which exits at once.
 void remove_temporaries_now();
 
 }  // namespace glskin::image

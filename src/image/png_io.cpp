@@ -74,7 +74,7 @@ static std::string encode_rows(int width, int height, uint8_t bit_depth, uint8_t
 }
 
 // Whole or absent (atomic_file.hpp): a frame interrupted mid-write never appears under its name.
-static std::string write_whole(const std::string& path, const std::vector<uint8_t>& file) {
+std::string write_encoded_png(const std::string& path, const std::vector<uint8_t>& file) {
   if (std::string e = write_file_atomic(path, file.data(), file.size()); !e.empty())
     return path + ": cannot write PNG:" + e.substr(e.find(": cannot write:") + 15);
   return "";
@@ -92,7 +92,7 @@ std::string encode_png(const Image& img, std::vector<uint8_t>& file) {
 std::string write_png(const std::string& path, const Image& img) {
   std::vector<uint8_t> file;
   if (std::string e = encode_png(img, file); !e.empty()) return path + ": cannot write PNG: " + e;
-  return write_whole(path, file);
+  return write_encoded_png(path, file);
 }
 
 std::string write_png_gray16(const std::string& path, int width, int height,
@@ -109,7 +109,7 @@ std::string write_png_gray16(const std::string& path, int width, int height,
   if (std::string e = encode_rows(width, height, 16, 0, bytes.data(), static_cast<size_t>(width) * 2, file);
       !e.empty())
     return path + ": cannot write PNG: " + e;
-  return write_whole(path, file);
+  return write_encoded_png(path, file);
 }
 
 std::string read_png(const std::string& path, Image& out) {

@@ -13,6 +13,9 @@ namespace glskin::image {
 std::string write_png(const std::string& path, const Image& img);
 // The same PNG bytes in memory (for data URIs). Returns "" or the reason.
 std::string encode_png(const Image& img, std::vector<uint8_t>& file);
+// Writes bytes encode_png made as the file `path`, whole or absent (atomic_file.hpp): write_png is
+// encode_png + this, for callers that time or thread the two apart. Returns "" or the reason.
+std::string write_encoded_png(const std::string& path, const std::vector<uint8_t>& file);
 
 // Writes width x height 16-bit greyscale samples (rows top to bottom) as a PNG: depth images.
 std::string write_png_gray16(const std::string& path, int width, int height,
