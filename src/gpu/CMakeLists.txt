@@ -34,6 +34,8 @@ add_library(glskin_gpu STATIC
   depth_readback.cpp
   readback_ring.cpp
   program_cache.cpp
+  disk_cache.cpp
+  mip_cache.cpp
   camera.cpp
   gpu_asset.cpp
   renderer.cpp

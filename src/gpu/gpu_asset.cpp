@@ -1,5 +1,7 @@
 #include "gpu/gpu_asset.hpp"
 
+#include "gpu/mip_cache.hpp"
+
 #include "scene/hierarchy.hpp"
 
 #include <cstdint>
@@ -66,9 +68,11 @@ GLuint upload_texture(const GlApi& gl, const scene::Texture& texture, const scen
   gl.PixelStorei(GL_UNPACK_ALIGNMENT, 1);
   // glTF's first image row is the top one and maps to texcoord v = 0, which is exactly what GL's
   // first row (t = 0) gives: no flip (glTF 2.0, 3.8.4 "Images").
-  gl.TexImage2D(GL_TEXTURE_2D, 0, srgb ? GL_SRGB8_ALPHA8 : GL_RGBA8, image.width, image.height, 0, GL_RGBA,
+  const GLenum format = srgb ? GL_SRGB8_ALPHA8 : GL_RGBA8;
+  gl.TexImage2D(GL_TEXTURE_2D, 0, static_cast<GLint>(format), image.width, image.height, 0, GL_RGBA,
                 GL_UNSIGNED_BYTE, image.rgba.data());
-  if (texture.mipmaps) gl.GenerateMipmap(GL_TEXTURE_2D);
+  // glGenerateMipmap, or the levels it made in an earlier process (mip_cache.hpp: the same bytes).
+  if (texture.mipmaps) generate_mipmaps(gl, format, image.width, image.height, image.rgba.data());
   const GLint min_filter = texture.mipmaps
                                ? (texture.min_linear ? GL_LINEAR_MIPMAP_LINEAR : GL_NEAREST_MIPMAP_NEAREST)
                                : (texture.min_linear ? GL_LINEAR : GL_NEAREST);

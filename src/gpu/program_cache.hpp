@@ -2,13 +2,10 @@
 // process skips compiling and linking them.
 //
 // Only where the driver offers a binary format (GL_NUM_PROGRAM_BINARY_FORMATS > 0): Mesa's llvmpipe does
-// through EGL and OSMesa while its own shader cache is on (MESA_SHADER_CACHE_DISABLE makes it 0). One file
-// per program, in program_cache_dir(), named by a hash of the key: the driver (GL_VENDOR, GL_RENDERER,
-// GL_VERSION) and the program's sources. A file holds the whole key and a checksum, so a collision, a
-// truncated or corrupt file, another driver's binary or one the driver refuses is ignored (the program is
-// compiled as without a cache, and the file replaced). Files are written under a temporary name and renamed,
-// so concurrent processes never read half a file. The cache never fails a run: every error only means
-// "compile".
+// through EGL and OSMesa while its own shader cache is on (MESA_SHADER_CACHE_DISABLE makes it 0). One entry
+// per program in program_cache_dir() (disk_cache.hpp), keyed by the driver (GL_VENDOR, GL_RENDERER,
+// GL_VERSION) and the program's sources. An invalid entry or a binary the driver refuses is ignored: the
+// program is compiled as without a cache, and the entry replaced. The cache never fails a run.
 #pragma once
 
 #include "gpu/gl_api.hpp"
@@ -18,9 +15,11 @@
 
 namespace glskin::gpu {
 
-// The cache folder: $GLSKIN_CACHE_DIR/programs when set ("none" turns the cache off), else
-// $XDG_CACHE_HOME/glskin/programs, else $HOME/.cache/glskin/programs; "" (off) when none of them is set.
+// cache_dir("programs") (disk_cache.hpp): $GLSKIN_CACHE_DIR/programs, ~/.cache/glskin/programs, ...
 std::string program_cache_dir();
+
+// The driver's part of every cache key: GL_VENDOR, GL_RENDERER and GL_VERSION of the current context.
+std::string driver_key(const GlApi& gl);
 
 // What build_program did in this process (for --timings): programs taken from the cache, compiled (and
 // how many of those were then stored), cache files ignored as invalid, and the seconds spent in
