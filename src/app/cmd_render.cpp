@@ -6,6 +6,7 @@
 #include "app/interrupt.hpp"
 #include "app/model_options.hpp"
 #include "app/render_frames.hpp"
+#include "gpu/mip_cache.hpp"
 #include "gpu/program_cache.hpp"
 #include "image/png_io.hpp"
 
@@ -73,13 +74,15 @@ void print_timings(const RenderStats& stats, const StartupTimes& startup) {
     cache_note = std::to_string(cache.loaded) + " from the program cache, " + std::to_string(cache.compiled) +
                  " compiled" + (cache.rejected > 0 ? ", " + std::to_string(cache.rejected) + " invalid ignored" : "") +
                  "; " + dir;
+  const gpu::MipCacheStats& mips = gpu::mip_cache_stats();
   std::printf(
-      "start-up (ms): load %.1f, context %.1f, shader programs %.1f (%d built: %s), upload %.1f, first frame "
-      "%.1f (llvmpipe compiles its shaders on the first draw); %.1f from the command's start to the first "
-      "frame drawn\n",
+      "start-up (ms): load %.1f, context %.1f, shader programs %.1f (%d built: %s), upload %.1f (mipmaps "
+      "%.1f: %d from the cache, %d generated%s), first frame %.1f (llvmpipe compiles its shaders on the first "
+      "draw); %.1f from the command's start to the first frame drawn\n",
       1e3 * startup.load_s, 1e3 * startup.context_s, 1e3 * cache.build_s, cache.loaded + cache.compiled,
-      cache_note.c_str(), 1e3 * startup.upload_s, 1e3 * stats.first_frame_s,
-      1e3 * (startup.until_loop_s + stats.first_frame_s));
+      cache_note.c_str(), 1e3 * startup.upload_s, 1e3 * mips.seconds, mips.loaded, mips.generated,
+      mips.rejected > 0 ? (", " + std::to_string(mips.rejected) + " invalid ignored").c_str() : "",
+      1e3 * stats.first_frame_s, 1e3 * (startup.until_loop_s + stats.first_frame_s));
   const double n = std::max(stats.frames_written - 1, 1);
   std::printf(
       "per frame (ms): evaluate %.3f, skin upload %.3f, draw %.3f, resolve %.3f, read back %.3f, write %.3f\n",

@@ -30,6 +30,13 @@ std::string parse_crowd_option(const std::string& option, const std::string& val
     options.all_animations = value == "all";
     return "";
   }
+  if (option == "--threads") {
+    const long n = std::strtol(value.c_str(), &end, 10);
+    if (value.empty() || *end != '\0' || n < 1 || n > 256)
+      return "--threads: expected a count from 1 to 256, got '" + value + "'";
+    options.threads = static_cast<int>(n);
+    return "";
+  }
   return "unknown crowd option '" + option + "'";
 }
 

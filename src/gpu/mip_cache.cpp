@@ -77,7 +77,8 @@ void generate_mipmaps(const GlApi& gl, GLenum internal_format, int width, int he
     const bool read_back = gl.GetError() == GL_NO_ERROR;
     while (gl.GetError() != GL_NO_ERROR) {
     }
-    if (read_back && write_cache_entry(folder, key, static_cast<uint32_t>(sizes.size()), levels.data(), total))
+    if (read_back &&
+        write_cache_entry(folder, key, static_cast<uint32_t>(sizes.size()), levels.data(), total))
       ++stats.stored;
   }
   stats.seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

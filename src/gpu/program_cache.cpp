@@ -92,7 +92,8 @@ GLuint load_cached_program(const GlApi& gl, const std::string& folder, const std
   return program;
 }
 
-bool store_cached_program(const GlApi& gl, const std::string& folder, const std::string& key, GLuint program) {
+bool store_cached_program(const GlApi& gl, const std::string& folder, const std::string& key,
+                          GLuint program) {
   GLint length = 0;
   gl.GetProgramiv(program, GL_PROGRAM_BINARY_LENGTH, &length);
   if (length <= 0) return false;

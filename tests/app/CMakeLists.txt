@@ -193,7 +193,8 @@ if(Python3_FOUND)
 endif()
 list(APPEND more_bad "skinning_unknown|--skinning cpu|render^${TENTACLE}^--skinning^cpu"
                      "crowd_option_without_crowd|needs --crowd|render^${TENTACLE}^--crowd-spacing^2"
-                     "crowd_bad_count|--crowd|render^${TENTACLE}^--crowd^many")
+                     "crowd_bad_count|--crowd|render^${TENTACLE}^--crowd^many"
+                     "crowd_bad_threads|--threads: expected a count|render^${TENTACLE}^--crowd^4^--threads^0")
 add_failure_cases(${more_bad})
 
 # --camera N: the file's cameras (tests/app/data/camera_quad.gltf, hand-made: a 1 x 0.5 quad at the origin,
@@ -291,6 +292,18 @@ if(NODE_EXECUTABLE)
               ${NODE_EXECUTABLE} ${CMAKE_SOURCE_DIR}/tools/validate_gltf.js ${CMAKE_CURRENT_SOURCE_DIR}/data/${model}.gltf)
   endforeach()
 endif()
+
+# The pipelined frame loop (PBO read-back ring, PNG writer thread) writes the synchronous loop's files byte for
+# byte; the user cache of program binaries and mipmaps changes no byte, cold, warm or damaged (issue 14).
+if(Python3_FOUND)
+  add_test(NAME app_render_pipeline_matches_synchronous
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/pipeline_check.py ${GLSKIN_BIN} ${TENTACLE}
+            ${CMAKE_SOURCE_DIR}/assets/pbr/textured.gltf ${CMAKE_CURRENT_BINARY_DIR}/pipeline)
+endif()
+# A crowd evaluated on 1 or 3 threads draws the same picture (each instance's palettes are its own).
+add_test(NAME app_crowd_threads_agree
+  COMMAND ${SAME_RENDER} ${GLSKIN_BIN} ${CMAKE_CURRENT_BINARY_DIR}/same crowd_threads
+          "${TENTACLE} --time 0.7 --size 160x160 --crowd 10" "--threads 1" "--threads 3")
 
 # Outputs are whole or absent (issue 18): SIGINT / SIGTERM stop a render after the current frame, leaving
 # only complete PNGs (each decoded and CRC-checked) and no temporaries; a second SIGINT exits at once.
