@@ -17,6 +17,7 @@
 #include <cstdio>
 #include <memory>
 #include <string>
+#include <thread>
 #include <vector>
 
 namespace glskin::app {
@@ -30,11 +31,11 @@ double seconds_since(Clock::time_point& start) {
   return s;
 }
 
-// Start-up, for --timings: model load (with the plans), context and GL table, the asset's upload (the
-// shader programs' build is gpu::program_cache_stats().build_s, not in it), and all of it together up to
-// the frame loop.
+// Start-up, for --timings: the model's load (on its own thread) beside the context and GL table, then the
+// plans (the wait for the load, plans and sinks), the asset's upload (the shader programs' build is
+// gpu::program_cache_stats().build_s, not in it), and all of it together up to the frame loop.
 struct StartupTimes {
-  double load_s = 0, context_s = 0, upload_s = 0, until_loop_s = 0;
+  double load_s = 0, context_s = 0, plan_s = 0, upload_s = 0, until_loop_s = 0;
 };
 
 void print_summary(const RenderJob& job, const RenderPlan& plan, const FrameSinks& sinks,
@@ -76,10 +77,10 @@ void print_timings(const RenderStats& stats, const StartupTimes& startup) {
                  "; " + dir;
   const gpu::MipCacheStats& mips = gpu::mip_cache_stats();
   std::printf(
-      "start-up (ms): load %.1f, context %.1f, shader programs %.1f (%d built: %s), upload %.1f (mipmaps "
+      "start-up (ms): load %.1f beside context %.1f, then plan %.1f, shader programs %.1f (%d built: %s), upload %.1f (mipmaps "
       "%.1f: %d from the cache, %d generated%s), first frame %.1f (llvmpipe compiles its shaders on the first "
       "draw); %.1f from the command's start to the first frame drawn\n",
-      1e3 * startup.load_s, 1e3 * startup.context_s, 1e3 * cache.build_s, cache.loaded + cache.compiled,
+      1e3 * startup.load_s, 1e3 * startup.context_s, 1e3 * startup.plan_s, 1e3 * cache.build_s, cache.loaded + cache.compiled,
       cache_note.c_str(), 1e3 * startup.upload_s, 1e3 * mips.seconds, mips.loaded, mips.generated,
       mips.rejected > 0 ? (", " + std::to_string(mips.rejected) + " invalid ignored").c_str() : "",
       1e3 * stats.first_frame_s, 1e3 * (startup.until_loop_s + stats.first_frame_s));
@@ -124,9 +125,20 @@ int run_render(const Args& args) {
   StartupTimes startup;
   const Clock::time_point command_start = Clock::now();
   Clock::time_point t = command_start;
+  // The model loads on a thread of its own while this one makes the GL context: both take tens of
+  // milliseconds and neither needs the other (a refused run has then made a context for nothing).
   scene::Asset asset;
-  if (std::string e = load_model(job.model, asset, job.quiet, job.load); !e.empty())
-    return fail_usage("render", e);
+  std::string load_error;
+  std::thread loader([&] {
+    Clock::time_point load_start = Clock::now();
+    load_error = load_model(job.model, asset, job.quiet, job.load);
+    startup.load_s = seconds_since(load_start);
+  });
+  HeadlessSession session;
+  const std::string open_error = session.open(job.backend);
+  startup.context_s = seconds_since(t);
+  loader.join();
+  if (!load_error.empty()) return fail_usage("render", load_error);
   std::vector<std::unique_ptr<Pass>> passes;
   std::vector<ClipRow> rows;
   const int clips = job.all_clips ? static_cast<int>(asset.animations.size()) : 1;
@@ -160,10 +172,8 @@ int run_render(const Args& args) {
   // Refuse before rendering anything, so a run never leaves half the frames replaced.
   if (std::string e = refuse_existing(outputs, job.overwrite); !e.empty()) return fail_usage("render", e);
 
-  startup.load_s = seconds_since(t);
-  HeadlessSession session;
-  if (std::string e = session.open(job.backend); !e.empty()) return fail_usage("render", e);
-  startup.context_s = seconds_since(t);
+  if (!open_error.empty()) return fail_usage("render", open_error);
+  startup.plan_s = seconds_since(t);
   const double built_before = gpu::program_cache_stats().build_s;
   if (!job.quiet)
     std::fprintf(stderr, "backend: %s (%s)\n", session.backend_name().c_str(), session.gl_renderer().c_str());
