@@ -86,7 +86,7 @@ struct InFlight {
   anim::Pose pose;
 };
 
-// Two buffers: frame n is read while n + 1 is drawn. A third gained nothing on llvmpipe (measured).
+// Two buffers: frame n's is mapped once frame n + 1's read is queued behind it.
 constexpr int kReadbackSlots = 2;
 
 // One iteration's seconds per stage (the first iteration's go to first_frame_s).
