@@ -73,28 +73,33 @@ void print_timings(const RenderStats& stats, const StartupTimes& startup) {
     cache_note = "no program cache: the driver offers no binary format";
   else
     cache_note = std::to_string(cache.loaded) + " from the program cache, " + std::to_string(cache.compiled) +
-                 " compiled" + (cache.rejected > 0 ? ", " + std::to_string(cache.rejected) + " invalid ignored" : "") +
+                 " compiled" +
+                 (cache.rejected > 0 ? ", " + std::to_string(cache.rejected) + " invalid ignored" : "") +
                  "; " + dir;
   const gpu::MipCacheStats& mips = gpu::mip_cache_stats();
   std::printf(
-      "start-up (ms): load %.1f beside context %.1f, then plan %.1f, shader programs %.1f (%d built: %s), upload %.1f (mipmaps "
-      "%.1f: %d from the cache, %d generated%s), first frame %.1f (llvmpipe compiles its shaders on the first "
+      "start-up (ms): load %.1f beside context %.1f, then plan %.1f, shader programs %.1f (%d built: %s), "
+      "upload %.1f (mipmaps "
+      "%.1f: %d from the cache, %d generated%s), first frame %.1f (llvmpipe compiles its shaders on the "
+      "first "
       "draw); %.1f from the command's start to the first frame drawn\n",
-      1e3 * startup.load_s, 1e3 * startup.context_s, 1e3 * startup.plan_s, 1e3 * cache.build_s, cache.loaded + cache.compiled,
-      cache_note.c_str(), 1e3 * startup.upload_s, 1e3 * mips.seconds, mips.loaded, mips.generated,
+      1e3 * startup.load_s, 1e3 * startup.context_s, 1e3 * startup.plan_s, 1e3 * cache.build_s,
+      cache.loaded + cache.compiled, cache_note.c_str(), 1e3 * startup.upload_s, 1e3 * mips.seconds,
+      mips.loaded, mips.generated,
       mips.rejected > 0 ? (", " + std::to_string(mips.rejected) + " invalid ignored").c_str() : "",
       1e3 * stats.first_frame_s, 1e3 * (startup.until_loop_s + stats.first_frame_s));
   const double n = std::max(stats.frames_written - 1, 1);
   std::printf(
-      "per frame (ms): evaluate %.3f, skin upload %.3f, draw %.3f, resolve %.3f, read back %.3f, write %.3f\n",
+      "per frame (ms): evaluate %.3f, skin upload %.3f, draw %.3f, resolve %.3f, read back %.3f, write "
+      "%.3f\n",
       1e3 * stats.evaluate_s / n, 1e3 * stats.upload_s / n, 1e3 * stats.draw_s / n, 1e3 * stats.resolve_s / n,
       1e3 * stats.read_s / n, 1e3 * stats.write_s / n);
   if (stats.sinks.encode_s > 0 || stats.sinks.write_s > 0) {
     const double all = std::max(stats.frames_written, 1);
-    std::printf("PNG frames (ms per frame, %s): encode %.3f, file write %.3f\n",
-                stats.sinks.background ? "on the writer thread, beside the frame loop"
-                                       : "inside the loop's write",
-                1e3 * stats.sinks.encode_s / all, 1e3 * stats.sinks.write_s / all);
+    std::printf(
+        "PNG frames (ms per frame, %s): encode %.3f, file write %.3f\n",
+        stats.sinks.background ? "on the writer thread, beside the frame loop" : "inside the loop's write",
+        1e3 * stats.sinks.encode_s / all, 1e3 * stats.sinks.write_s / all);
   }
   std::printf("frame loop: %d frames in %.3f s = %.1f frames/s (%s)\n", stats.frames_written, stats.loop_s,
               stats.frames_written / std::max(stats.loop_s, 1e-9),

@@ -31,8 +31,8 @@ struct CrowdOptions {
   int threads = 0;              // 0 = std::thread::hardware_concurrency()
 };
 
-// "--crowd N", "--crowd-spacing S", "--crowd-animations all|first", "--threads N": parses one option's value into
-// `options`; returns "" or the reason ("--crowd: expected a count from 1 to 100000, got 'x'").
+// "--crowd N", "--crowd-spacing S", "--crowd-animations all|first", "--threads N": parses one option's value
+// into `options`; returns "" or the reason ("--crowd: expected a count from 1 to 100000, got 'x'").
 std::string parse_crowd_option(const std::string& option, const std::string& value, CrowdOptions& options);
 
 class Crowd {

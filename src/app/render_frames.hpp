@@ -2,8 +2,8 @@
 // image to every sink. Pipelined (plan.pipelined, the default), frame n is read back through a ring of
 // pixel buffers while frame n + 1 is drawn (gpu/readback_ring.hpp), so the sinks get each frame one
 // iteration late, in the same order and with the same pixels; PNG frames are then encoded and written on
-// a worker thread (encode_worker.hpp). Shared by `glskin render` and `glskin batch`; stops after the current frame when
-// SIGINT/SIGTERM arrive (interrupt.hpp).
+// a worker thread (encode_worker.hpp). Shared by `glskin render` and `glskin batch`; stops after the current
+// frame when SIGINT/SIGTERM arrive (interrupt.hpp).
 #pragma once
 
 #include "app/frame_sink.hpp"

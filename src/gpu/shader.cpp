@@ -31,7 +31,8 @@ std::string compile(const GlApi& gl, GLenum stage, const char* text, GLuint& sha
 }
 
 // Compiles and links; `retrievable` asks the driver to keep the binary for the program cache.
-std::string compile_and_link(const GlApi& gl, const ProgramSource& source, bool retrievable, GLuint& program) {
+std::string compile_and_link(const GlApi& gl, const ProgramSource& source, bool retrievable,
+                             GLuint& program) {
   program = 0;
   if (source.vertex == nullptr) return "no vertex shader";
   GLuint vertex = 0;
