@@ -6,6 +6,7 @@
 #include "app/interrupt.hpp"
 #include "app/model_options.hpp"
 #include "app/render_frames.hpp"
+#include "app/stopwatch.hpp"
 #include "gpu/mip_cache.hpp"
 #include "gpu/program_cache.hpp"
 #include "image/png_io.hpp"
@@ -22,14 +23,6 @@
 
 namespace glskin::app {
 namespace {
-
-using Clock = std::chrono::steady_clock;
-double seconds_since(Clock::time_point& start) {
-  const Clock::time_point now = Clock::now();
-  const double s = std::chrono::duration<double>(now - start).count();
-  start = now;
-  return s;
-}
 
 // Start-up, for --timings: the model's load (on its own thread) beside the context and GL table, then the
 // plans (the wait for the load, plans and sinks), the asset's upload (the shader programs' build is

@@ -8,15 +8,23 @@
 
 namespace glskin::app {
 
+namespace {
+
+// `value` as a whole number in [1, most] into `out`; else "OPTION: expected a count from 1 to MOST, got ...".
+std::string parse_count(const std::string& option, const std::string& value, long most, int& out) {
+  char* end = nullptr;
+  const long n = std::strtol(value.c_str(), &end, 10);
+  if (value.empty() || *end != '\0' || n < 1 || n > most)
+    return option + ": expected a count from 1 to " + std::to_string(most) + ", got '" + value + "'";
+  out = static_cast<int>(n);
+  return "";
+}
+
+}  // namespace
+
 std::string parse_crowd_option(const std::string& option, const std::string& value, CrowdOptions& options) {
   char* end = nullptr;
-  if (option == "--crowd") {
-    const long n = std::strtol(value.c_str(), &end, 10);
-    if (value.empty() || *end != '\0' || n < 1 || n > 100000)
-      return "--crowd: expected a count from 1 to 100000, got '" + value + "'";
-    options.count = static_cast<int>(n);
-    return "";
-  }
+  if (option == "--crowd") return parse_count(option, value, 100000, options.count);
   if (option == "--crowd-spacing") {
     const float s = std::strtof(value.c_str(), &end);
     if (value.empty() || *end != '\0' || !(s > 0.0f) || !std::isfinite(s))
@@ -30,13 +38,7 @@ std::string parse_crowd_option(const std::string& option, const std::string& val
     options.all_animations = value == "all";
     return "";
   }
-  if (option == "--threads") {
-    const long n = std::strtol(value.c_str(), &end, 10);
-    if (value.empty() || *end != '\0' || n < 1 || n > 256)
-      return "--threads: expected a count from 1 to 256, got '" + value + "'";
-    options.threads = static_cast<int>(n);
-    return "";
-  }
+  if (option == "--threads") return parse_count(option, value, 256, options.threads);
   return "unknown crowd option '" + option + "'";
 }
 

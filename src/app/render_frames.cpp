@@ -1,6 +1,7 @@
 #include "app/render_frames.hpp"
 
 #include "app/interrupt.hpp"
+#include "app/stopwatch.hpp"
 #include "gpu/depth_readback.hpp"
 #include "gpu/readback_ring.hpp"
 #include "image/premultiplied.hpp"
@@ -20,14 +21,6 @@ void print_progress(int done, int total) {
                std::string(kWidth - filled, '.').c_str(), done, total);
   if (done == total) std::fprintf(stderr, "\n");
   std::fflush(stderr);
-}
-
-using Clock = std::chrono::steady_clock;
-double seconds_since(Clock::time_point& start) {
-  const Clock::time_point now = Clock::now();
-  const double s = std::chrono::duration<double>(now - start).count();
-  start = now;
-  return s;
 }
 
 }  // namespace
