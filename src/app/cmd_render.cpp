@@ -72,10 +72,9 @@ void print_timings(const RenderStats& stats, const StartupTimes& startup) {
   const gpu::MipCacheStats& mips = gpu::mip_cache_stats();
   std::printf(
       "start-up (ms): load %.1f beside context %.1f, then plan %.1f, shader programs %.1f (%d built: %s), "
-      "upload %.1f (mipmaps "
-      "%.1f: %d from the cache, %d generated%s), first frame %.1f (llvmpipe compiles its shaders on the "
-      "first "
-      "draw); %.1f from the command's start to the first frame drawn\n",
+      "upload %.1f (mipmaps %.1f: %d from the cache, %d generated%s), first frame %.1f (llvmpipe compiles "
+      "the code of its draw, resolve and read back on their first use); %.1f from the command's start to "
+      "the first frame drawn\n",
       1e3 * startup.load_s, 1e3 * startup.context_s, 1e3 * startup.plan_s, 1e3 * cache.build_s,
       cache.loaded + cache.compiled, cache_note.c_str(), 1e3 * startup.upload_s, 1e3 * mips.seconds,
       mips.loaded, mips.generated,
