@@ -2,9 +2,11 @@
 //
 // glReadPixels into client memory makes the CPU wait for the frame to be drawn and then copies it; into a
 // pixel buffer object it only queues the copy, with a fence after it. The frame loop starts the read of
-// frame n, draws frame n + 1 while the driver finishes n, and only then maps frame n's buffer (by then
-// usually done). With 2-3 slots the CPU's own work (evaluate, submit, PNG hand-off) overlaps the
-// driver's rasterization instead of waiting for it.
+// frame n, draws frame n + 1, and only then maps frame n's buffer, so on a GPU the transfer overlaps the
+// next frame. On llvmpipe (Mesa 22.3) the MSAA resolve before the read already waits for every queued draw
+// (measured here: a resolve of framebuffer A issued after draws into A and then B returns only when both
+// are rasterized), so there the ring saves little beyond the wait inside glReadPixels and the separate row
+// flip; what overlaps the rasterization on llvmpipe is work on other threads (the PNG writer).
 #pragma once
 
 #include "gpu/framebuffer.hpp"
