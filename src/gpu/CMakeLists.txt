@@ -34,6 +34,10 @@ add_library(glskin_gpu STATIC
   framebuffer.cpp
   depth_readback.cpp
   id_pass.cpp
+  readback_ring.cpp
+  program_cache.cpp
+  disk_cache.cpp
+  mip_cache.cpp
   camera.cpp
   gpu_asset.cpp
   renderer.cpp
