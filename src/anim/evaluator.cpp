@@ -117,6 +117,9 @@ Evaluator::Evaluator(const scene::Asset& asset) : asset_(asset) {
       }
     }
   local_soa_.assign(static_cast<size_t>((node_count + 3) / 4) * 36, 0.0f);
+  trs_nodes_.reserve(static_cast<size_t>(node_count) + 3);  // build_steps() then allocates nothing
+  steps_.reserve(static_cast<size_t>(node_count));
+  palette_data_.resize(asset.skins.size());
 
   skin_begin_.push_back(0);
   for (const scene::Skin& skin : asset.skins) {
@@ -201,7 +204,37 @@ Evaluator::Evaluator(const scene::Asset& asset) : asset_(asset) {
     }
     ranges.generic.end = static_cast<int>(channels_.size());
     ranges.vec3.end = static_cast<int>(vec3_channels_.size());
+    // Runs of one timeline: the channels sorted by timeline (stable), unless two of them drive the same
+    // floats (invalid glTF, but then the later one must still win, so the order stays).
+    {
+      const auto first = vec3_channels_.begin() + ranges.vec3.begin, last = vec3_channels_.end();
+      std::vector<int> outs;
+      for (auto c = first; c != last; ++c) outs.push_back(c->out);
+      std::sort(outs.begin(), outs.end());
+      if (std::adjacent_find(outs.begin(), outs.end()) == outs.end())
+        std::stable_sort(first, last, [](const LinearChannel& a, const LinearChannel& b) {
+          return a.timeline < b.timeline;
+        });
+      ranges.vec3_runs.begin = static_cast<int>(vec3_runs_.size());
+      for (int i = ranges.vec3.begin; i < ranges.vec3.end;) {
+        int j = i + 1;
+        while (j < ranges.vec3.end && vec3_channels_[j].timeline == vec3_channels_[i].timeline) ++j;
+        vec3_runs_.push_back({vec3_channels_[i].timeline, i, j});
+        i = j;
+      }
+      ranges.vec3_runs.end = static_cast<int>(vec3_runs_.size());
+    }
     ranges.rotation.end = static_cast<int>(rotation_channels_.size());
+    {  // sets of one timeline where possible: the channels sorted by timeline (as the vec3 runs)
+      const auto first = rotation_channels_.begin() + ranges.rotation.begin, last = rotation_channels_.end();
+      std::vector<int> outs;
+      for (auto c = first; c != last; ++c) outs.push_back(c->out);
+      std::sort(outs.begin(), outs.end());
+      if (std::adjacent_find(outs.begin(), outs.end()) == outs.end())
+        std::stable_sort(first, last, [](const LinearChannel& a, const LinearChannel& b) {
+          return a.timeline < b.timeline;
+        });
+    }
     ranges.rotation_sets.begin = static_cast<int>(rotation_sets_.size());
     for (int i = ranges.rotation.begin; i < ranges.rotation.end; i += 4) {
       RotationSet set{};
@@ -212,6 +245,20 @@ Evaluator::Evaluator(const scene::Asset& asset) : asset_(asset) {
         set.timeline[l] = c.timeline;
         set.arcs[l] = c.arcs;
         set.out[l] = c.out;
+      }
+      set.shared = set.timeline[0] == set.timeline[1] && set.timeline[0] == set.timeline[2] &&
+                   set.timeline[0] == set.timeline[3];
+      if (set.shared) {
+        const int keys = timelines_[set.timeline[0]].last + 1;
+        set.keys = static_cast<int>(set_keys_.size());
+        set.arc_soa = static_cast<int>(set_arcs_.size());
+        for (int k = 0; k < keys; ++k)
+          for (int j = 0; j < 4; ++j)
+            for (int l = 0; l < 4; ++l) set_keys_.push_back(set.values[l][4 * k + j]);
+        for (int k = 0; k + 1 < keys; ++k) {
+          for (int l = 0; l < 4; ++l) set_arcs_.push_back(arcs_[set.arcs[l] + k].angle);
+          for (int l = 0; l < 4; ++l) set_arcs_.push_back(arcs_[set.arcs[l] + k].signed_inv_sinc);
+        }
       }
       rotation_sets_.push_back(set);
     }
@@ -237,6 +284,7 @@ void Evaluator::select(int animation) {
     for (int i = animated_begin_[animation]; i < animated_begin_[animation + 1]; ++i)
       use_matrix_[animated_nodes_[i]] = 0;
   current_ = animation;
+  build_steps();
 }
 
 const Pose& Evaluator::evaluate(int animation, float time) {
@@ -290,26 +338,37 @@ GLSKIN_HOT void Evaluator::sample_local(int animation, float time) {
   }
   const Timeline* lines = timelines_.data();
 
-  for (int i = ranges.vec3.begin; i < ranges.vec3.end; ++i) {
-    const LinearChannel& c = vec3_channels_[i];
-    const Timeline& line = lines[c.timeline];
-    float* out = local + c.out;
+  for (int r = ranges.vec3_runs.begin; r < ranges.vec3_runs.end; ++r) {
+    const Vec3Run& run = vec3_runs_[r];
+    const Timeline& line = lines[run.timeline];
+    const LinearChannel* c = vec3_channels_.data() + run.begin;
+    const LinearChannel* const end = vec3_channels_.data() + run.end;
     if (line.k < 0) {
-      for (int j = 0; j < 3; ++j) out[j] = c.values[3 * line.key + j];
+      const int at = 3 * line.key;
+      for (; c != end; ++c)
+        for (int j = 0; j < 3; ++j) local[c->out + j] = c->values[at + j];
       continue;
     }
-    const float* v = c.values + 3 * line.k;
+    const int at = 3 * line.k;
 #if defined(__SSE2__)
     // The three lanes at once, the same operations as below: a = v[0..3], b = v[3..5] from v[2..5] (both
     // loads stay inside the keys: k + 1 is a key); the fourth lane is not stored.
-    const __m128 a = _mm_loadu_ps(v), b2 = _mm_loadu_ps(v + 2);
-    const __m128 b = _mm_shuffle_ps(b2, b2, _MM_SHUFFLE(3, 3, 2, 1));
-    const __m128 r = _mm_add_ps(a, _mm_mul_ps(_mm_set1_ps(line.u), _mm_sub_ps(b, a)));
-    _mm_storel_pi(reinterpret_cast<__m64*>(out), r);
-    _mm_store_ss(out + 2, _mm_movehl_ps(r, r));
+    const __m128 u = _mm_set1_ps(line.u);
+    for (; c != end; ++c) {
+      const float* v = c->values + at;
+      float* out = local + c->out;
+      const __m128 a = _mm_loadu_ps(v), b2 = _mm_loadu_ps(v + 2);
+      const __m128 b = _mm_shuffle_ps(b2, b2, _MM_SHUFFLE(3, 3, 2, 1));
+      const __m128 r = _mm_add_ps(a, _mm_mul_ps(u, _mm_sub_ps(b, a)));
+      _mm_storel_pi(reinterpret_cast<__m64*>(out), r);
+      _mm_store_ss(out + 2, _mm_movehl_ps(r, r));
+    }
 #else
     const float u = line.u;
-    for (int j = 0; j < 3; ++j) out[j] = v[j] + u * (v[j + 3] - v[j]);
+    for (; c != end; ++c) {
+      const float* v = c->values + at;
+      for (int j = 0; j < 3; ++j) local[c->out + j] = v[j] + u * (v[j + 3] - v[j]);
+    }
 #endif
   }
 
@@ -332,30 +391,56 @@ GLSKIN_HOT void Evaluator::sample_local(int animation, float time) {
   // A set (rotation_sets_) of 1..3 channels repeats its last channel in the spare lanes.
   for (int r = ranges.rotation_sets.begin; r < ranges.rotation_sets.end; ++r) {
     const RotationSet& c = rotation_sets_[r];
-    const Timeline &l0 = lines[c.timeline[0]], &l1 = lines[c.timeline[1]], &l2 = lines[c.timeline[2]],
-                   &l3 = lines[c.timeline[3]];
-    if ((l0.k | l1.k | l2.k | l3.k) < 0) {  // a clamped lane: the set by the scalar code
+    if (c.lanes == 1) {  // one channel: the scalar code costs less than four lanes
+      sample_rotation_scalar(c.values[0], c.arcs[0], c.out[0], lines[c.timeline[0]], arcs, local);
+      continue;
+    }
+    // The four lanes' key intervals and fractions: read once when they share a timeline (the usual case).
+    int k0, k1, k2, k3;
+    __m128 u;
+    if (c.shared) {
+      const Timeline& l = lines[c.timeline[0]];
+      k0 = k1 = k2 = k3 = l.k;
+      u = _mm_set1_ps(l.u);
+    } else {
+      const Timeline &l0 = lines[c.timeline[0]], &l1 = lines[c.timeline[1]], &l2 = lines[c.timeline[2]],
+                     &l3 = lines[c.timeline[3]];
+      k0 = l0.k, k1 = l1.k, k2 = l2.k, k3 = l3.k;
+      u = _mm_setr_ps(l0.u, l1.u, l2.u, l3.u);
+    }
+    if ((k0 | k1 | k2 | k3) < 0) {  // a clamped lane: the set by the scalar code
       for (int l = 0; l < c.lanes; ++l)
         sample_rotation_scalar(c.values[l], c.arcs[l], c.out[l], lines[c.timeline[l]], arcs, local);
       continue;
     }
-    const float *a0 = c.values[0] + 4 * l0.k, *a1 = c.values[1] + 4 * l1.k, *a2 = c.values[2] + 4 * l2.k,
-                *a3 = c.values[3] + 4 * l3.k;
-    __m128 ax = _mm_loadu_ps(a0), ay = _mm_loadu_ps(a1), az = _mm_loadu_ps(a2), aw = _mm_loadu_ps(a3);
-    _MM_TRANSPOSE4_PS(ax, ay, az, aw);
-    __m128 bx = _mm_loadu_ps(a0 + 4), by = _mm_loadu_ps(a1 + 4), bz = _mm_loadu_ps(a2 + 4),
-           bw = _mm_loadu_ps(a3 + 4);
-    _MM_TRANSPOSE4_PS(bx, by, bz, bw);
-    // The arcs: (angle, signed θ/sin θ) pairs of the four lanes, split into two registers.
-    const __m128 arc01 =
-        _mm_loadh_pi(_mm_loadl_pi(_mm_setzero_ps(), reinterpret_cast<const __m64*>(arcs + c.arcs[0] + l0.k)),
-                     reinterpret_cast<const __m64*>(arcs + c.arcs[1] + l1.k));
-    const __m128 arc23 =
-        _mm_loadh_pi(_mm_loadl_pi(_mm_setzero_ps(), reinterpret_cast<const __m64*>(arcs + c.arcs[2] + l2.k)),
-                     reinterpret_cast<const __m64*>(arcs + c.arcs[3] + l3.k));
-    const __m128 angle = _mm_shuffle_ps(arc01, arc23, _MM_SHUFFLE(2, 0, 2, 0));
-    const __m128 inv = _mm_shuffle_ps(arc01, arc23, _MM_SHUFFLE(3, 1, 3, 1));
-    const __m128 u = _mm_setr_ps(l0.u, l1.u, l2.u, l3.u);
+    __m128 ax, ay, az, aw, bx, by, bz, bw, angle, inv;
+    if (c.shared) {  // structure of arrays already: key k's lanes side by side
+      const float* key = set_keys_.data() + c.keys + 16 * k0;
+      ax = _mm_loadu_ps(key), ay = _mm_loadu_ps(key + 4), az = _mm_loadu_ps(key + 8),
+      aw = _mm_loadu_ps(key + 12);
+      bx = _mm_loadu_ps(key + 16), by = _mm_loadu_ps(key + 20), bz = _mm_loadu_ps(key + 24),
+      bw = _mm_loadu_ps(key + 28);
+      const float* arc = set_arcs_.data() + c.arc_soa + 8 * k0;
+      angle = _mm_loadu_ps(arc);
+      inv = _mm_loadu_ps(arc + 4);
+    } else {
+      const float *a0 = c.values[0] + 4 * k0, *a1 = c.values[1] + 4 * k1, *a2 = c.values[2] + 4 * k2,
+                  *a3 = c.values[3] + 4 * k3;
+      ax = _mm_loadu_ps(a0), ay = _mm_loadu_ps(a1), az = _mm_loadu_ps(a2), aw = _mm_loadu_ps(a3);
+      _MM_TRANSPOSE4_PS(ax, ay, az, aw);
+      bx = _mm_loadu_ps(a0 + 4), by = _mm_loadu_ps(a1 + 4), bz = _mm_loadu_ps(a2 + 4),
+      bw = _mm_loadu_ps(a3 + 4);
+      _MM_TRANSPOSE4_PS(bx, by, bz, bw);
+      // The arcs: (angle, signed θ/sin θ) pairs of the four lanes, split into two registers.
+      const __m128 arc01 =
+          _mm_loadh_pi(_mm_loadl_pi(_mm_setzero_ps(), reinterpret_cast<const __m64*>(arcs + c.arcs[0] + k0)),
+                       reinterpret_cast<const __m64*>(arcs + c.arcs[1] + k1));
+      const __m128 arc23 =
+          _mm_loadh_pi(_mm_loadl_pi(_mm_setzero_ps(), reinterpret_cast<const __m64*>(arcs + c.arcs[2] + k2)),
+                       reinterpret_cast<const __m64*>(arcs + c.arcs[3] + k3));
+      angle = _mm_shuffle_ps(arc01, arc23, _MM_SHUFFLE(2, 0, 2, 0));
+      inv = _mm_shuffle_ps(arc01, arc23, _MM_SHUFFLE(3, 1, 3, 1));
+    }
     const __m128 v = _mm_sub_ps(one, u);
     const __m128 wa = _mm_mul_ps(_mm_mul_ps(v, _mm_andnot_ps(sign_bit, inv)), sinc(_mm_mul_ps(v, angle)));
     const __m128 wb = _mm_mul_ps(_mm_mul_ps(u, inv), sinc(_mm_mul_ps(u, angle)));

@@ -17,6 +17,7 @@ add_executable(glskin
   render_frames.cpp
   frame_sinks.cpp
   mask_sink.cpp
+  encode_worker.cpp
   shard.cpp
   orbit.cpp
   clip_overview.cpp
