@@ -3,6 +3,7 @@
 #include "app/interrupt.hpp"
 #include "app/stopwatch.hpp"
 #include "gpu/depth_readback.hpp"
+#include "gpu/ground.hpp"
 #include "gpu/id_pass.hpp"
 #include "gpu/readback_ring.hpp"
 #include "image/premultiplied.hpp"
@@ -123,6 +124,8 @@ std::string render_frames(HeadlessSession& session, const scene::Asset& asset, R
   std::unique_ptr<gpu::IdPass> id_pass;
   if (want_ids) id_pass = std::make_unique<gpu::IdPass>(gl);
   std::vector<uint32_t> ids;
+  std::unique_ptr<gpu::Ground> ground;
+  if (plan.ground) ground = std::make_unique<gpu::Ground>(gl);
   StageTimes times;
   Clock::time_point t = Clock::now();
 
@@ -189,6 +192,11 @@ std::string render_frames(HeadlessSession& session, const scene::Asset& asset, R
     times.upload += seconds_since(t);
     if (plan.crowd) {
       if (std::string e = plan.crowd->draw(renderer, camera, plan.render); !e.empty()) return e;
+    } else if (ground) {  // --ground on: the shadow pass, the model, the ground
+      if (std::string e =
+              ground->draw_frame(renderer, asset, plan.scene, *pose, camera, plan.render, *plan.ground);
+          !e.empty())
+        return e;
     } else if (std::string e = renderer.draw(asset, plan.scene, *pose, camera, plan.render); !e.empty()) {
       return e;
     }

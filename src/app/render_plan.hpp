@@ -9,6 +9,7 @@
 #include "app/pose_source.hpp"
 #include "app/render_job.hpp"
 #include "gpu/camera.hpp"
+#include "gpu/ground.hpp"
 #include "gpu/renderer.hpp"
 #include "scene/asset.hpp"
 
@@ -36,6 +37,8 @@ struct RenderPlan {
   // job.timings: the synchronous loop (not pipelined) waits for the draw and for the resolve, so each
   // stage's cost lands in its own figure instead of in the read back.
   bool stage_timings = false;
+  // --ground on: where the ground lies (the bounds over the clip, as the viewer places it); null = none.
+  std::unique_ptr<gpu::GroundOptions> ground;
 };
 
 // Resolves `job` against `asset` (loaded from job.model). Prints a warning about a file camera's aspect
