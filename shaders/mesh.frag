@@ -249,6 +249,11 @@ void main() {
       }
       color += radiance * brdf_cos(n, v, l, n_dot_v, c_diff, f0, alpha_roughness);
     }
+#ifdef HAS_IBL
+    // The environment (shaders/ibl.glsl), dimmed by the occlusion texture: the Sample Viewer applies
+    // occlusion to the image-based term only, never to punctual lights.
+    color += ibl_radiance(n, v, n_dot_v, base.rgb, metallic, roughness) * occlusion;
+#endif
   }
   if (!u_unlit) color += emissive;
   color *= u_exposure;

@@ -25,6 +25,7 @@ add_executable(glskin
   batch_runner.cpp
   cmd_batch.cpp
   shading_cli.cpp
+  environment_option.cpp
   cmd_pose.cpp
   cmd_compare.cpp
   cmd_demo.cpp

@@ -6,6 +6,7 @@
 #include "app/interrupt.hpp"
 #include "app/model_options.hpp"
 #include "app/render_frames.hpp"
+#include "gpu/environment.hpp"
 #include "image/png_io.hpp"
 
 #include <unistd.h>
@@ -44,7 +45,11 @@ void print_summary(const RenderJob& job, const RenderPlan& plan, const FrameSink
       frames / std::max(stats.evaluate_s + stats.draw_s + stats.read_s, 1e-9), 1000.0 * stats.write_s / n);
 }
 
-void print_timings(const RenderStats& stats) {
+void print_timings(const RenderStats& stats, const gpu::ShadingOptions& shading) {
+  if (shading.environment)
+    std::printf("environment %s: load %.1f ms, prefilter %.1f ms (once per process)\n",
+                shading.environment->name.c_str(), 1000.0 * shading.environment->load_seconds,
+                1000.0 * shading.environment->prefilter_seconds);
   const double n = std::max(stats.frames_written, 1);
   // GL queues the draw: part of its cost lands in the read back, which waits for it.
   std::printf("per frame (ms): evaluate %.3f, draw %.3f, read back %.3f, write %.3f\n",
@@ -135,7 +140,7 @@ int run_render(const Args& args) {
       return interrupt_exit_code();
     }
     if (!job.quiet) print_summary(pass.job, pass.plan, pass.sinks, session, stats);
-    if (job.timings) print_timings(stats);
+    if (job.timings) print_timings(stats, job.render.shading);
   }
   if (job.all_clips) {
     if (std::string e = image::write_png(overview, clip_overview(rows)); !e.empty())

@@ -1,5 +1,7 @@
 #include "app/shading_cli.hpp"
 
+#include "app/environment_option.hpp"
+
 #include <sstream>
 
 namespace glskin::app {
@@ -13,7 +15,11 @@ std::vector<OptionSpec> shading_cli_options() {
        "(default 2.5), ';' between lights; none = no light of your own (default: one key light from "
        "-0.35,-0.6,-0.72 reversed, replaced by the file's lights when it has some)"},
       {"ambient", "I",
-       "constant white ambient irradiance, as three.js's AmbientLight intensity (default 0.6)"},
+       "constant white ambient irradiance, as three.js's AmbientLight intensity (default 0.6 with "
+       "--environment none, else 0: the environment lights the shadows)"},
+      {"environment", "studio|none|FILE.hdr",
+       "image-based lighting: the built-in neutral studio (default), none, or an equirectangular Radiance "
+       "HDR (2:1, up to 4096x2048), prefiltered once per process"},
       {"file-lights", "on|off", "light the model with its KHR_lights_punctual lights (default on)"},
       {"exposure", "EV", "exposure in stops: linear colour x 2^EV before tone mapping (default 0)"},
       {"tone-mapping", "none|pbr-neutral|aces",
@@ -45,6 +51,11 @@ std::string parse_shading_cli(const ParsedArgs& opt, gpu::RenderOptions& options
       if (shading.lights.empty()) return "--light " + *l + ": expected DX,DY,DZ[,I] or none";
     }
   }
+  const std::string environment = opt.value_or("environment", "studio");
+  if (std::string e = environment_from_option(environment, shading.environment); !e.empty())
+    return "--environment " + e;
+  // The environment replaces the constant ambient term unless one is asked for.
+  if (shading.environment) shading.ambient = 0.0f;
   if (auto a = opt.value("ambient")) {
     if (!parse_float(*a, shading.ambient) || shading.ambient < 0.0f)
       return "--ambient " + *a + ": expected a number >= 0";

@@ -1,5 +1,5 @@
-// The shading options of `render` (--light, --ambient, --file-lights, --exposure, --tone-mapping,
-// --debug-view, --background transparent), parsed into gpu::RenderOptions in one place so another
+// The shading options of `render` (--light, --ambient, --file-lights, --environment, --exposure,
+// --tone-mapping, --debug-view, --background transparent), parsed into gpu::RenderOptions in one place so another
 // command or a batch job can take the same list.
 #pragma once
 

@@ -5,6 +5,7 @@ set(GLSKIN_SHADER_DIR ${CMAKE_SOURCE_DIR}/shaders)
 set(glskin_shaders
   skin.vert kSkinVert
   mesh.frag kMeshFrag
+  ibl.glsl kIblGlsl
   lines.vert kLinesVert
   lines.frag kLinesFrag
 )
@@ -38,6 +39,11 @@ add_library(glskin_gpu STATIC
   debug_lines.cpp
   skin_capture.cpp
   shading_options.cpp
+  environment.cpp
+  environment_sh.cpp
+  environment_prefilter.cpp
+  brdf_lut.cpp
+  environment_textures.cpp
   morph_selection.cpp
   ${glskin_shader_sources}
 )

@@ -13,7 +13,7 @@ namespace {
 
 // Fragment shader variant bits (variant_source).
 constexpr uint32_t kVariantMetallicRoughness = 1, kVariantNormal = 2, kVariantOcclusion = 4,
-                   kVariantEmissive = 8, kVariantDebug = 16;
+                   kVariantEmissive = 8, kVariantDebug = 16, kVariantIbl = 32;
 constexpr GLint kBaseColorUnit = 0;
 constexpr GLint kPaletteUnit = 1;
 constexpr GLint kMorphUnit = 2;
@@ -21,6 +21,8 @@ constexpr GLint kMetallicRoughnessUnit = 3;
 constexpr GLint kNormalUnit = 4;
 constexpr GLint kOcclusionUnit = 5;
 constexpr GLint kEmissiveUnit = 6;
+constexpr GLint kIblSpecularUnit = 7;
+constexpr GLint kIblLutUnit = 8;
 constexpr const char* kSlotNames[5] = {"u_base_color_slot", "u_metallic_roughness_slot", "u_normal_slot",
                                        "u_occlusion_slot", "u_emissive_slot"};
 
@@ -56,7 +58,7 @@ const std::vector<scene::Light>& frame_lights(const scene::Asset& asset, const R
 
 }  // namespace
 
-Renderer::Renderer(const GlApi& gl) : gl_(gl), framebuffer_(gl), gpu_asset_(gl) {}
+Renderer::Renderer(const GlApi& gl) : gl_(gl), framebuffer_(gl), gpu_asset_(gl), environment_textures_(gl) {}
 
 Renderer::~Renderer() {
   gpu_asset_.release();
@@ -79,6 +81,7 @@ std::string variant_source(uint32_t key) {
   if (key & kVariantOcclusion) defines += "#define HAS_OCCLUSION_TEXTURE\n";
   if (key & kVariantEmissive) defines += "#define HAS_EMISSIVE_TEXTURE\n";
   if (key & kVariantDebug) defines += "#define DEBUG_VIEW\n";
+  if (key & kVariantIbl) defines += std::string("#define HAS_IBL\n") + shaders::kIblGlsl;
   return source.insert(line_end, defines);
 }
 
@@ -90,6 +93,7 @@ uint32_t Renderer::variant_key(const scene::Material& m, bool debug) const {
   if (gpu_asset_.texture(m.normal.texture, false) != 0) key |= kVariantNormal;
   if (gpu_asset_.texture(m.occlusion.texture, false) != 0) key |= kVariantOcclusion;
   if (gpu_asset_.texture(m.emissive.texture, true) != 0) key |= kVariantEmissive;
+  if (frame_.ibl && !debug) key |= kVariantIbl;
   return key;
 }
 
@@ -139,6 +143,8 @@ std::string Renderer::build_variant(uint32_t key, Program& out) {
   loc_.exposure = uniform("u_exposure");
   loc_.tone_mapping = uniform("u_tone_mapping");
   loc_.debug_view = uniform("u_debug_view");
+  loc_.ibl_sh = uniform("u_ibl_sh");
+  loc_.ibl_max_lod = uniform("u_ibl_max_lod");
   loc_.alpha_mode = gl_.GetUniformLocation(program_, "u_alpha_mode");
   loc_.alpha_cutoff = gl_.GetUniformLocation(program_, "u_alpha_cutoff");
   loc_.morph_targets = gl_.GetUniformLocation(program_, "u_morph_targets");
@@ -152,6 +158,8 @@ std::string Renderer::build_variant(uint32_t key, Program& out) {
   gl_.Uniform1i(uniform("u_normal_texture"), kNormalUnit);
   gl_.Uniform1i(uniform("u_occlusion_texture"), kOcclusionUnit);
   gl_.Uniform1i(uniform("u_emissive_texture"), kEmissiveUnit);
+  gl_.Uniform1i(uniform("u_ibl_specular"), kIblSpecularUnit);
+  gl_.Uniform1i(uniform("u_ibl_brdf_lut"), kIblLutUnit);
   gl_.Uniform1i(loc_.palette, kPaletteUnit);
   gl_.Uniform1i(loc_.morph, kMorphUnit);
   gl_.UseProgram(0);
@@ -264,6 +272,11 @@ std::string Renderer::draw_scene(const scene::Asset& asset, int scene, const ani
   frame_.exposure = std::exp2(options.shading.exposure_ev);
   frame_.tone_mapping = static_cast<GLint>(options.shading.tone_mapping);
   frame_.debug_view = static_cast<GLint>(options.shading.debug_view);
+  frame_.ibl = options.shading.environment != nullptr && options.shading.debug_view == DebugView::None;
+  if (frame_.ibl) {
+    environment_textures_.use(options.shading.environment);  // uploads only a new environment
+    environment_textures_.bind(kIblSpecularUnit, kIblLutUnit);
+  }
   ++frame_serial_;
   current_ = nullptr;
 
@@ -385,6 +398,7 @@ void Renderer::upload_frame_uniforms() {
   gl_.Uniform1f(loc_->exposure, frame_.exposure);
   gl_.Uniform1i(loc_->tone_mapping, frame_.tone_mapping);
   gl_.Uniform1i(loc_->debug_view, frame_.debug_view);
+  if (frame_.ibl) upload_ibl_uniforms();
   const int count = frame_.light_count;
   gl_.Uniform1i(loc_->light_count, count);
   gl_.Uniform1i(loc_->directional_count, frame_.directional_count);
@@ -395,6 +409,12 @@ void Renderer::upload_frame_uniforms() {
   gl_.Uniform3fv(loc_->light_direction, count, glm::value_ptr(frame_.light_direction[0]));
   gl_.Uniform1fv(loc_->light_range, count, frame_.light_range);
   gl_.Uniform2fv(loc_->light_cone, count, glm::value_ptr(frame_.light_cone[0]));
+}
+
+void Renderer::upload_ibl_uniforms() {
+  const PrefilteredEnvironment& env = *environment_textures_.environment();
+  gl_.Uniform3fv(loc_->ibl_sh, 9, glm::value_ptr(env.irradiance_sh[0]));
+  gl_.Uniform1f(loc_->ibl_max_lod, static_cast<float>(env.specular.size() - 1));
 }
 
 void Renderer::set_material(const scene::Material& material) {

@@ -3,6 +3,7 @@
 
 #include "anim/pose.hpp"
 #include "gpu/camera.hpp"
+#include "gpu/environment_textures.hpp"
 #include "gpu/framebuffer.hpp"
 #include "gpu/gl_api.hpp"
 #include "gpu/gpu_asset.hpp"
@@ -91,6 +92,7 @@ class Renderer {
   std::string use_variant(uint32_t key);
   uint32_t variant_key(const scene::Material& material, bool debug) const;
   void upload_frame_uniforms();
+  void upload_ibl_uniforms();
   void set_lights(const scene::Asset& asset, const std::vector<scene::Light>& lights,
                   const std::vector<int>& nodes, const anim::Pose& pose, const ShadingOptions& shading);
 
@@ -100,6 +102,7 @@ class Renderer {
   GLuint program_ = 0;
   GLuint white_texture_ = 0;
   GpuPalette crowd_palette_;
+  EnvironmentTextures environment_textures_;
   // Blended primitives of the frame, (view depth, node, primitive): reused, no allocation once warm.
   struct BlendDraw {
     float depth;
@@ -120,6 +123,7 @@ class Renderer {
     GLint camera_position = -1, light_count = -1, directional_count = -1, point_end = -1, light_color = -1,
           light_position = -1, light_direction = -1, light_range = -1, light_cone = -1, ambient = -1;
     GLint exposure = -1, tone_mapping = -1, debug_view = -1;
+    GLint ibl_sh = -1, ibl_max_lod = -1;
     GLint morph_targets = -1, morph_vertex_count = -1, morph_weights = -1, morph_index = -1, morph = -1;
   };
   // Fragment shader variants (#defines in shaders/mesh.frag): one per set of texture slots in use.
@@ -138,6 +142,7 @@ class Renderer {
     glm::vec3 eye{0.0f}, ambient{0.0f};
     GLint skinning = 0, tone_mapping = 0, debug_view = 0;
     float exposure = 1.0f;
+    bool ibl = false;  // an environment lights this frame (the HAS_IBL variants)
     PunctualLight lights[kMaxLights];  // gathered in scene order, before sorting by type
     int light_count = 0, directional_count = 0, point_end = 0;
     glm::vec3 light_color[kMaxLights], light_position[kMaxLights], light_direction[kMaxLights];

@@ -6,6 +6,7 @@ namespace glskin::gpu::shaders {
 
 extern const char* const kSkinVert;   // shaders/skin.vert: linear blend skinning, 4 influences
 extern const char* const kMeshFrag;   // shaders/mesh.frag: directional light + ambient, sRGB output
+extern const char* const kIblGlsl;    // shaders/ibl.glsl: image-based lighting, for mesh.frag's HAS_IBL
 extern const char* const kLinesVert;  // shaders/lines.vert: debug lines and points
 extern const char* const kLinesFrag;  // shaders/lines.frag
 

@@ -8,10 +8,13 @@
 #include <glm/glm.hpp>
 
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
 namespace glskin::gpu {
+
+struct PrefilteredEnvironment;  // gpu/environment.hpp
 
 enum class ToneMapping : uint8_t { None, PbrNeutral, Aces };
 
@@ -55,6 +58,9 @@ struct ShadingOptions {
   float exposure_ev = 0.0f;  // linear colour x 2^EV before tone mapping
   ToneMapping tone_mapping = ToneMapping::None;
   DebugView debug_view = DebugView::None;
+  // Image-based lighting (gpu/environment.hpp), shared between jobs and frames; null = none. The commands
+  // default to the studio (app/environment_option.hpp); a RenderOptions made in code has none.
+  std::shared_ptr<const PrefilteredEnvironment> environment;
 };
 
 // Option parsers for the commands; each returns "" or what is wrong with `text`.

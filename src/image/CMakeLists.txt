@@ -10,6 +10,7 @@ add_library(glskin_image STATIC
   bitmap_font.cpp
   truetype_font.cpp
   premultiplied.cpp
+  hdr_io.cpp
 )
 target_link_libraries(glskin_image
   PUBLIC glskin_options
