@@ -61,7 +61,8 @@ std::vector<glm::vec2> brdf_lut(int size, int samples) {
 }
 
 const std::vector<glm::vec2>& shared_brdf_lut() {
-  static const std::vector<glm::vec2> table = brdf_lut(kBrdfLutSize, 512);
+  // 2048 samples: at grazing n.v the Hammersley estimate converges slowly (512 leave 0.013 of A).
+  static const std::vector<glm::vec2> table = brdf_lut(kBrdfLutSize, 2048);
   return table;
 }
 

@@ -134,6 +134,7 @@ PrefilteredEnvironment prefilter_environment(const EquirectImage& radiance, std:
   const auto start = std::chrono::steady_clock::now();
   PrefilteredEnvironment env;
   env.name = std::move(name);
+  shared_brdf_lut();  // made on the first environment, so --timings counts it with the prefiltering
   std::vector<EquirectImage> pyramid{resample(radiance, kSpecularBaseWidth)};
   while (pyramid.back().height > 1) pyramid.push_back(half(pyramid.back()));
   env.irradiance_sh = sh9_shader_coefficients(project_sh9(pyramid[0]));

@@ -1,6 +1,7 @@
-// Radiance HDR (.hdr, RGBE) reading through Debian's stb_image, with the checks glskin puts in front of
-// every decoder: the file size, the header's image size and the 2:1 shape of an equirectangular map are
-// checked before any pixel is decoded, so a hostile file costs bounded memory.
+// Radiance HDR (.hdr, RGBE) reading, a small reader of its own rather than stb_image's: it can tell a
+// truncated or malformed file from a dark one (stb fills missing bytes with zeros), and it checks the file
+// size, the header's image size and the 2:1 shape of an equirectangular map before it allocates the
+// pixels, so a hostile file costs bounded memory.
 #pragma once
 
 #include <cstdint>
@@ -18,8 +19,12 @@ struct HdrImage {
 constexpr uintmax_t kMaxHdrFileBytes = 64u << 20;
 constexpr int kMaxHdrWidth = 4096;  // x 2048: 100 MB of float RGB at most
 
-// Reads an equirectangular (width = 2 x height) Radiance HDR file. Returns "" or the reason (one line,
-// without the path).
+// Decodes RGBE bytes: header ("#?RADIANCE" or "#?RGBE", FORMAT=32-bit_rle_rgbe), the resolution line
+// "-Y H +X W" (rows top to bottom), then flat or run-length encoded scanlines. An RGBE texel (r, g, b, e)
+// is (r, g, b) x 2^(e - 136), zero for e = 0 (as stb_image and Greg Ward's reader without the +0.5).
+// Returns "" or the reason (one line).
+std::string decode_equirect_hdr(const std::vector<uint8_t>& bytes, HdrImage& out);
+// Reads the file (at most kMaxHdrFileBytes) and decodes it. Returns "" or the reason, without the path.
 std::string read_equirect_hdr(const std::string& path, HdrImage& out);
 
 }  // namespace glskin::image

@@ -85,6 +85,20 @@ set(failure_cases
 )
 add_failure_cases(${failure_cases})
 
+# --environment FILE.hdr: a missing, foreign, malformed, truncated or oversized Radiance file is one line
+# and exit 2 (the oversized header is refused before any pixel memory is taken).
+file(WRITE ${BAD_DIR}/truncated.hdr "#?RADIANCE\nFORMAT=32-bit_rle_rgbe\n\n-Y 8 +X 16\nabcdefgh")
+file(WRITE ${BAD_DIR}/square.hdr "#?RADIANCE\nFORMAT=32-bit_rle_rgbe\n\n-Y 16 +X 16\n")
+file(WRITE ${BAD_DIR}/huge.hdr "#?RADIANCE\nFORMAT=32-bit_rle_rgbe\n\n-Y 30000 +X 60000\n")
+file(WRITE ${BAD_DIR}/no_format.hdr "#?RADIANCE\nEXPOSURE=1\n\n-Y 8 +X 16\n")
+add_failure_cases(
+  "environment_missing|--environment ${BAD_DIR}/nowhere.hdr: no such file|render^${TENTACLE}^--environment^${BAD_DIR}/nowhere.hdr"
+  "environment_not_hdr|not a Radiance HDR file|render^${TENTACLE}^--environment^${TENTACLE}"
+  "environment_truncated|truncated pixel data (scanline 0)|render^${TENTACLE}^--environment^${BAD_DIR}/truncated.hdr"
+  "environment_not_equirect|16x16: an equirectangular map is twice as wide as high|render^${TENTACLE}^--environment^${BAD_DIR}/square.hdr"
+  "environment_oversized|60000x30000, larger than the 4096x2048 glskin reads|render^${TENTACLE}^--environment^${BAD_DIR}/huge.hdr"
+  "environment_no_format|no FORMAT=32-bit_rle_rgbe line|render^${TENTACLE}^--environment^${BAD_DIR}/no_format.hdr")
+
 # Golden images: every case with EGL and with OSMesa against the same PNG (byte-identical on llvmpipe).
 set(GLSKIN_GOLDEN_COMPARE "--max-diff;0" CACHE STRING
     "glskin compare options for golden tests (strict on llvmpipe; e.g. --threshold;8;--max-diff;255;--max-fraction;0.002 on other drivers)")

@@ -65,7 +65,8 @@ def model(path):
 def centre(glskin, gltf, out, t, x):
     png = os.path.join(out, "t%.2f.png" % t)
     subprocess.run([glskin, "render", gltf, "--time", str(t), "--size", "96x48", "--camera", "0,0,6,0,0,0,40",
-                    "--tone-mapping", "none", "--ambient", "0", "--light", "none", "--backend", "osmesa",
+                    "--tone-mapping", "none", "--ambient", "0", "--light", "none", "--environment", "none",
+                    "--backend", "osmesa",
                     "--output", png, "--overwrite", "--quiet"], check=True)
     w, h, channels, rows = read_png(png)
     i = x * channels

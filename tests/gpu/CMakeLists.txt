@@ -41,3 +41,13 @@ gtest_discover_tests(test_gpu_dqs DISCOVERY_TIMEOUT 60)
 add_executable(test_gpu_pbr test_gpu_pbr.cpp)
 target_link_libraries(test_gpu_pbr PRIVATE glskin_gpu glskin_context GTest::gtest_main)
 gtest_discover_tests(test_gpu_pbr DISCOVERY_TIMEOUT 60)
+
+# Image-based lighting, CPU side (no context): SH, the BRDF table, prefiltering, the RGBE reader.
+add_executable(test_gpu_environment test_gpu_environment.cpp)
+target_link_libraries(test_gpu_environment PRIVATE glskin_gpu glskin_image GTest::gtest_main)
+gtest_discover_tests(test_gpu_environment DISCOVERY_TIMEOUT 60)
+
+# Image-based lighting on a real context: white furnace tests.
+add_executable(test_gpu_ibl test_gpu_ibl.cpp)
+target_link_libraries(test_gpu_ibl PRIVATE glskin_gpu glskin_image glskin_context GTest::gtest_main)
+gtest_discover_tests(test_gpu_ibl DISCOVERY_TIMEOUT 60)
