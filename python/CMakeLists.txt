@@ -21,9 +21,10 @@ endif()
 # --camera mean exactly what `glskin pose` and `glskin render` mean by them.
 # NO_EXTRAS: no LTO (minutes of serial link-time compilation on a small machine) and no strip.
 pybind11_add_module(glskin_python NO_EXTRAS glskin_module.cpp render.cpp ${PROJECT_SOURCE_DIR}/src/app/pose_source.cpp
-                    ${PROJECT_SOURCE_DIR}/src/app/cli.cpp ${PROJECT_SOURCE_DIR}/src/app/camera_option.cpp)
+                    ${PROJECT_SOURCE_DIR}/src/app/cli.cpp ${PROJECT_SOURCE_DIR}/src/app/camera_option.cpp
+                    ${PROJECT_SOURCE_DIR}/src/app/environment_option.cpp)
 target_link_libraries(glskin_python PRIVATE glskin_gltf glskin_anim glskin_anim_blend glskin_anim_ik glskin_skin glskin_gpu
-                      glskin_context)
+                      glskin_context glskin_image)
 set_target_properties(glskin_python PROPERTIES OUTPUT_NAME glskin LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/python)
 set(GLSKIN_PYTHON_MODULE_DIR ${PROJECT_BINARY_DIR}/python PARENT_SCOPE)
 set(GLSKIN_PYTHON_FOUND ON PARENT_SCOPE)

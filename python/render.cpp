@@ -2,6 +2,7 @@
 
 #include "app/camera_option.hpp"
 #include "app/cli.hpp"
+#include "app/environment_option.hpp"
 #include "app/pose_source.hpp"
 #include "context/context.hpp"
 #include "gpu/gl_api.hpp"
@@ -49,6 +50,9 @@ py::array_t<uint8_t> render(const std::shared_ptr<const scene::Asset>& asset, in
       gpu::RenderOptions render_options;
       render_options.width = width;
       render_options.height = height;
+      // glskin render's default shading: the studio environment in place of the constant ambient.
+      render_options.shading.environment = app::studio_environment();
+      render_options.shading.ambient = 0.0f;
       gpu::Renderer renderer(gl);
       if (error = renderer.upload(*asset); !error.empty()) return;
       renderer.draw(*asset, scene, poses.evaluate(time), camera, render_options);

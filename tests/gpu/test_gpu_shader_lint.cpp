@@ -36,7 +36,8 @@ class GpuShaderLint : public ::testing::Test {
 TEST_F(GpuShaderLint, EveryShaderFileValidates) {
   std::vector<fs::path> files;
   for (const auto& entry : fs::directory_iterator(GLSKIN_SHADER_DIR)) {
-    if (entry.is_regular_file()) files.push_back(entry.path());
+    // *.glsl are pieces inserted into a stage (IblVariantValidates checks them in place).
+    if (entry.is_regular_file() && entry.path().extension() != ".glsl") files.push_back(entry.path());
   }
   // skin.vert, mesh.frag, lines.vert, lines.frag at least.
   ASSERT_GE(files.size(), 4u);
@@ -48,6 +49,24 @@ TEST_F(GpuShaderLint, EveryShaderFileValidates) {
     std::getline(in, first_line);
     EXPECT_EQ(first_line, "#version 330 core") << file;
   }
+}
+
+// mesh.frag's image-based-lighting variant as the renderer assembles it (variant_source): the defines and
+// shaders/ibl.glsl after the #version line, with every texture slot on.
+TEST_F(GpuShaderLint, IblVariantValidates) {
+  const auto read = [](const fs::path& path) {
+    std::ifstream in(path);
+    return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  };
+  std::string mesh = read(fs::path(GLSKIN_SHADER_DIR) / "mesh.frag");
+  const size_t line_end = mesh.find('\n') + 1;
+  mesh.insert(line_end, "#define HAS_METALLIC_ROUGHNESS_TEXTURE\n#define HAS_NORMAL_TEXTURE\n"
+                        "#define HAS_OCCLUSION_TEXTURE\n#define HAS_EMISSIVE_TEXTURE\n#define HAS_IBL\n" +
+                            read(fs::path(GLSKIN_SHADER_DIR) / "ibl.glsl"));
+  const fs::path variant = fs::path(GLSKIN_LINT_SCRATCH) / "mesh_ibl.frag";
+  std::ofstream(variant) << mesh;
+  std::string log;
+  EXPECT_EQ(lint(variant, log), 0) << log;
 }
 
 TEST_F(GpuShaderLint, RejectsABrokenShader) {
