@@ -1,5 +1,7 @@
 #include "gpu/environment_textures.hpp"
 
+#include <vector>
+
 namespace glskin::gpu {
 
 EnvironmentTextures::~EnvironmentTextures() {
@@ -14,7 +16,7 @@ void EnvironmentTextures::use(const std::shared_ptr<const PrefilteredEnvironment
     const std::vector<glm::vec2>& table = shared_brdf_lut();
     gl_.GenTextures(1, &lut_);
     gl_.BindTexture(GL_TEXTURE_2D, lut_);
-    gl_.TexImage2D(GL_TEXTURE_2D, 0, GL_RG16F, kBrdfLutSize, kBrdfLutSize, 0, GL_RG, GL_FLOAT, table.data());
+    gl_.TexImage2D(GL_TEXTURE_2D, 0, GL_RG32F, kBrdfLutSize, kBrdfLutSize, 0, GL_RG, GL_FLOAT, table.data());
     gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
     gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
     gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
@@ -23,10 +25,13 @@ void EnvironmentTextures::use(const std::shared_ptr<const PrefilteredEnvironment
   if (specular_ == 0) gl_.GenTextures(1, &specular_);
   gl_.BindTexture(GL_TEXTURE_2D, specular_);
   const int levels = static_cast<int>(env->specular.size());
+  std::vector<glm::vec4> rgba;
   for (int level = 0; level < levels; ++level) {
     const EquirectImage& image = env->specular[static_cast<size_t>(level)];
-    gl_.TexImage2D(GL_TEXTURE_2D, level, GL_RGB16F, image.width, image.height, 0, GL_RGB, GL_FLOAT,
-                   image.pixels.data());
+    rgba.assign(image.pixels.size(), glm::vec4(0.0f));
+    for (size_t i = 0; i < rgba.size(); ++i) rgba[i] = glm::vec4(image.pixels[i], 1.0f);
+    gl_.TexImage2D(GL_TEXTURE_2D, level, GL_RGBA32F, image.width, image.height, 0, GL_RGBA, GL_FLOAT,
+                   rgba.data());
   }
   // The chain stops at `levels`: the texture is complete with MAX_LEVEL there.
   gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_BASE_LEVEL, 0);
