@@ -1,6 +1,7 @@
 // glskin view: the interactive viewer (src/viewer); this file only parses the command line.
 #include "app/cli.hpp"
 #include "app/commands.hpp"
+#include "app/environment_option.hpp"
 #include "app/model_options.hpp"
 #include "viewer/blend_mixer.hpp"
 #include "viewer/viewer.hpp"
@@ -24,6 +25,8 @@ const CommandSpec kSpec = {
         {"size", "WxH", "window size in pixels (default 1280x800)"},
         {"background", "RRGGBB", "background colour, sRGB hex (default 30343c, as render)"},
         {"camera", "N", "start looking through the file's camera N (C cycles; a drag returns to orbit)"},
+        {"environment", "studio|none|FILE.hdr",
+         "image-based lighting, as render (default studio; none = the constant ambient)"},
         {"skinning", "lbs|dqs",
          "start with linear blend or dual quaternion skinning (default lbs; D switches)"},
         {"demo", "NAME", "show a lecture demo instead of a model (see glskin demo --list)"},
@@ -100,6 +103,9 @@ int run_view(const Args& args) {
   options.no_ui = opt.has("no-ui");
   options.quiet = opt.has("quiet");
   options.resource_root = opt.value_or("resource-root", "");
+  if (std::string e = environment_from_option(opt.value_or("environment", "studio"), options.environment);
+      !e.empty())
+    return fail_usage("view", "--environment " + e);
   return viewer::run_viewer(options);
 }
 

@@ -564,6 +564,8 @@ void App::draw_frame() {
   render_options.height = height_;
   render_options.background = options_.background;
   render_options.skinning = state_.skinning;
+  render_options.shading.environment = options_.environment;  // as render: it replaces the ambient
+  if (options_.environment) render_options.shading.ambient = 0.0f;
   const float aspect = static_cast<float>(view_width_) / height_;
   gpu::Framebuffer& fb = renderer_->framebuffer();
 

@@ -1,9 +1,11 @@
 // `glskin view`: the interactive window. cmd_view.cpp parses the command line into ViewerOptions.
 #pragma once
 
+#include "gpu/environment.hpp"
 #include "gpu/skinning.hpp"
 
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -29,6 +31,9 @@ struct ViewerOptions {
   bool no_ui = false;                   // no panel, no help: the picture `render` makes
   bool quiet = false;
   std::string resource_root;  // gltf::LoadOptions::resource_root for every file opened
+  // Image-based lighting, as render's --environment (app/environment_option.hpp); null = none, and the
+  // constant ambient of gpu::ShadingOptions instead.
+  std::shared_ptr<const gpu::PrefilteredEnvironment> environment;
   // Blend and IK at the start, as `glskin render --blend` and `--ik-chain/--ik-target`:
   std::vector<float> blend_weights;  // non-empty: start in blend mode with these clip weights
   std::string ik_chain;              // "ROOT,TIP" joint names: start with IK on (as render --ik-chain)
