@@ -252,7 +252,7 @@ void main() {
 #ifdef HAS_IBL
     // The environment (shaders/ibl.glsl), dimmed by the occlusion texture: the Sample Viewer applies
     // occlusion to the image-based term only, never to punctual lights.
-    color += ibl_radiance(n, v, n_dot_v, base.rgb, metallic, roughness) * occlusion;
+    color += ibl_radiance(n, v, n_dot_v, c_diff, f0, roughness) * occlusion;
 #endif
   }
   if (!u_unlit) color += emissive;

@@ -40,10 +40,6 @@ using Sh9 = std::array<glm::vec3, 9>;
 Sh9 project_sh9(const EquirectImage& radiance);
 // Irradiance E(n) = sum_l A_l L_lm Y_lm(n), A = (pi, 2pi/3, pi/4) (Ramamoorthi & Hanrahan 2001, eq. 8).
 glm::vec3 sh9_irradiance(const Sh9& radiance_sh, glm::vec3 n);
-// The coefficients the shader takes: A_l / pi x L_lm x Y_lm's constant, so that
-// sum c_i p_i(n) with p = (1, y, z, x, xy, yz, 3z^2 - 1, xz, x^2 - y^2) is E(n) / pi (the Lambert term's
-// "diffuse light", as the Sample Viewer's lambertian map).
-Sh9 sh9_shader_coefficients(const Sh9& radiance_sh);
 
 // Split-sum DFG term of the glTF BRDF's specular lobe, for n.v and perceptual roughness r (alpha = r^2):
 // (A, B) with  integral f_spec n.l dl = F0 A + B  for Schlick's F (Karis 2013), GGX D and the
@@ -58,13 +54,17 @@ const std::vector<glm::vec2>& shared_brdf_lut();
 struct PrefilteredEnvironment {
   std::string name;                     // "studio" or the file
   std::vector<EquirectImage> specular;  // mip chain: level i prefiltered for roughness i / (levels - 1)
-  Sh9 irradiance_sh{};                  // sh9_shader_coefficients
-  double prefilter_seconds = 0.0;       // the prefiltering's wall time (--timings)
-  double load_seconds = 0.0;            // reading / generating the radiance map before it
+  Sh9 radiance_sh{};                    // project_sh9 of the map
+  // E(n) / pi from radiance_sh (sh9_irradiance / pi) at each texel's direction, kIrradianceWidth wide:
+  // the shader reads it with one bilinear fetch, cheaper on llvmpipe than 9 SH terms per fragment.
+  EquirectImage irradiance;
+  double prefilter_seconds = 0.0;  // the prefiltering's wall time (--timings)
+  double load_seconds = 0.0;       // reading / generating the radiance map before it
 };
 
 constexpr int kSpecularBaseWidth = 256;  // level 0: 256 x 128
 constexpr int kSpecularLevels = 6;       // 256 .. 8 wide, roughness 0, 0.2, .., 1
+constexpr int kIrradianceWidth = 32;     // x 16
 
 // Resamples `radiance` (any size) to the specular base, builds the GGX-prefiltered chain and the SH.
 PrefilteredEnvironment prefilter_environment(const EquirectImage& radiance, std::string name);

@@ -137,7 +137,15 @@ PrefilteredEnvironment prefilter_environment(const EquirectImage& radiance, std:
   shared_brdf_lut();  // made on the first environment, so --timings counts it with the prefiltering
   std::vector<EquirectImage> pyramid{resample(radiance, kSpecularBaseWidth)};
   while (pyramid.back().height > 1) pyramid.push_back(half(pyramid.back()));
-  env.irradiance_sh = sh9_shader_coefficients(project_sh9(pyramid[0]));
+  env.radiance_sh = project_sh9(pyramid[0]);
+  env.irradiance = constant_environment(glm::vec3(0.0f), kIrradianceWidth);
+  for (int y = 0; y < env.irradiance.height; ++y)
+    for (int x = 0; x < env.irradiance.width; ++x) {
+      const glm::vec3 n =
+          equirect_direction((x + 0.5f) / env.irradiance.width, (y + 0.5f) / env.irradiance.height);
+      env.irradiance.pixels[static_cast<size_t>(y) * env.irradiance.width + x] =
+          sh9_irradiance(env.radiance_sh, n) / kPi;
+    }
   env.specular.push_back(pyramid[0]);  // roughness 0: the mirror image itself
   for (int level = 1; level < kSpecularLevels; ++level)
     env.specular.push_back(prefilter_level(pyramid, kSpecularBaseWidth >> level,

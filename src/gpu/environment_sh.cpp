@@ -25,10 +25,6 @@ std::array<double, 9> basis(glm::dvec3 n) {
 // The clamped cosine's SH convolution weights A_l (eq. 8): pi, 2pi/3, pi/4.
 constexpr double kBand[9] = {kPi,     2 * kPi / 3, 2 * kPi / 3, 2 * kPi / 3, kPi / 4,
                              kPi / 4, kPi / 4,     kPi / 4,     kPi / 4};
-// Each basis function's constant factor, to fold into the shader's coefficients.
-constexpr double kConstant[9] = {0.282094791773878, 0.488602511902920, 0.488602511902920,
-                                 0.488602511902920, 1.092548430592079, 1.092548430592079,
-                                 0.315391565252520, 1.092548430592079, 0.546274215296040};
 
 }  // namespace
 
@@ -55,12 +51,6 @@ glm::vec3 sh9_irradiance(const Sh9& sh, glm::vec3 n) {
   glm::dvec3 e(0.0);
   for (int i = 0; i < 9; ++i) e += glm::dvec3(sh[i]) * (kBand[i] * b[i]);
   return glm::vec3(e);
-}
-
-Sh9 sh9_shader_coefficients(const Sh9& sh) {
-  Sh9 out;
-  for (int i = 0; i < 9; ++i) out[i] = sh[i] * static_cast<float>(kBand[i] / kPi * kConstant[i]);
-  return out;
 }
 
 }  // namespace glskin::gpu

@@ -7,6 +7,7 @@ namespace glskin::gpu {
 EnvironmentTextures::~EnvironmentTextures() {
   if (specular_ != 0) gl_.DeleteTextures(1, &specular_);
   if (lut_ != 0) gl_.DeleteTextures(1, &lut_);
+  if (irradiance_ != 0) gl_.DeleteTextures(1, &irradiance_);
 }
 
 void EnvironmentTextures::use(const std::shared_ptr<const PrefilteredEnvironment>& env) {
@@ -40,14 +41,28 @@ void EnvironmentTextures::use(const std::shared_ptr<const PrefilteredEnvironment
   gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
   gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_REPEAT);  // around the horizon
   gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+
+  if (irradiance_ == 0) gl_.GenTextures(1, &irradiance_);
+  gl_.BindTexture(GL_TEXTURE_2D, irradiance_);
+  rgba.assign(env->irradiance.pixels.size(), glm::vec4(0.0f));
+  for (size_t i = 0; i < rgba.size(); ++i) rgba[i] = glm::vec4(env->irradiance.pixels[i], 1.0f);
+  gl_.TexImage2D(GL_TEXTURE_2D, 0, GL_RGBA32F, env->irradiance.width, env->irradiance.height, 0, GL_RGBA,
+                 GL_FLOAT, rgba.data());
+  gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAX_LEVEL, 0);
+  gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+  gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+  gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_REPEAT);
+  gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
   gl_.BindTexture(GL_TEXTURE_2D, 0);
 }
 
-void EnvironmentTextures::bind(GLint specular_unit, GLint lut_unit) const {
+void EnvironmentTextures::bind(GLint specular_unit, GLint lut_unit, GLint irradiance_unit) const {
   gl_.ActiveTexture(GL_TEXTURE0 + static_cast<GLenum>(specular_unit));
   gl_.BindTexture(GL_TEXTURE_2D, specular_);
   gl_.ActiveTexture(GL_TEXTURE0 + static_cast<GLenum>(lut_unit));
   gl_.BindTexture(GL_TEXTURE_2D, lut_);
+  gl_.ActiveTexture(GL_TEXTURE0 + static_cast<GLenum>(irradiance_unit));
+  gl_.BindTexture(GL_TEXTURE_2D, irradiance_);
   gl_.ActiveTexture(GL_TEXTURE0);
 }
 

@@ -19,8 +19,8 @@ class EnvironmentTextures {
 
   // Uploads `env` unless it is the one uploaded already (the pointer is kept, so it stays alive).
   void use(const std::shared_ptr<const PrefilteredEnvironment>& env);
-  // Binds the specular chain and the BRDF table to texture units `specular_unit` and `lut_unit`.
-  void bind(GLint specular_unit, GLint lut_unit) const;
+  // Binds the specular chain, the BRDF table and the irradiance map to these texture units.
+  void bind(GLint specular_unit, GLint lut_unit, GLint irradiance_unit) const;
   const PrefilteredEnvironment* environment() const { return env_.get(); }
 
  private:
@@ -28,6 +28,7 @@ class EnvironmentTextures {
   std::shared_ptr<const PrefilteredEnvironment> env_;
   GLuint specular_ = 0;
   GLuint lut_ = 0;
+  GLuint irradiance_ = 0;
 };
 
 }  // namespace glskin::gpu

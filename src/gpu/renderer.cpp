@@ -23,6 +23,7 @@ constexpr GLint kOcclusionUnit = 5;
 constexpr GLint kEmissiveUnit = 6;
 constexpr GLint kIblSpecularUnit = 7;
 constexpr GLint kIblLutUnit = 8;
+constexpr GLint kIblIrradianceUnit = 9;
 constexpr const char* kSlotNames[5] = {"u_base_color_slot", "u_metallic_roughness_slot", "u_normal_slot",
                                        "u_occlusion_slot", "u_emissive_slot"};
 
@@ -143,7 +144,6 @@ std::string Renderer::build_variant(uint32_t key, Program& out) {
   loc_.exposure = uniform("u_exposure");
   loc_.tone_mapping = uniform("u_tone_mapping");
   loc_.debug_view = uniform("u_debug_view");
-  loc_.ibl_sh = uniform("u_ibl_sh");
   loc_.ibl_max_lod = uniform("u_ibl_max_lod");
   loc_.alpha_mode = gl_.GetUniformLocation(program_, "u_alpha_mode");
   loc_.alpha_cutoff = gl_.GetUniformLocation(program_, "u_alpha_cutoff");
@@ -160,6 +160,7 @@ std::string Renderer::build_variant(uint32_t key, Program& out) {
   gl_.Uniform1i(uniform("u_emissive_texture"), kEmissiveUnit);
   gl_.Uniform1i(uniform("u_ibl_specular"), kIblSpecularUnit);
   gl_.Uniform1i(uniform("u_ibl_brdf_lut"), kIblLutUnit);
+  gl_.Uniform1i(uniform("u_ibl_irradiance"), kIblIrradianceUnit);
   gl_.Uniform1i(loc_.palette, kPaletteUnit);
   gl_.Uniform1i(loc_.morph, kMorphUnit);
   gl_.UseProgram(0);
@@ -275,7 +276,7 @@ std::string Renderer::draw_scene(const scene::Asset& asset, int scene, const ani
   frame_.ibl = options.shading.environment != nullptr && options.shading.debug_view == DebugView::None;
   if (frame_.ibl) {
     environment_textures_.use(options.shading.environment);  // uploads only a new environment
-    environment_textures_.bind(kIblSpecularUnit, kIblLutUnit);
+    environment_textures_.bind(kIblSpecularUnit, kIblLutUnit, kIblIrradianceUnit);
   }
   ++frame_serial_;
   current_ = nullptr;
@@ -413,7 +414,6 @@ void Renderer::upload_frame_uniforms() {
 
 void Renderer::upload_ibl_uniforms() {
   const PrefilteredEnvironment& env = *environment_textures_.environment();
-  gl_.Uniform3fv(loc_->ibl_sh, 9, glm::value_ptr(env.irradiance_sh[0]));
   gl_.Uniform1f(loc_->ibl_max_lod, static_cast<float>(env.specular.size() - 1));
 }
 

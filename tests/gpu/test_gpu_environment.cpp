@@ -39,10 +39,9 @@ TEST(Environment, ShOfAConstantGivesPiTimesItsRadiance) {
     EXPECT_NEAR(e.g, kPi * 0.2, 2e-3);
     EXPECT_NEAR(e.b, kPi * 1.5, 2e-3);
   }
-  // The shader's coefficients give E / pi: the constant itself in c0, nothing in the other bands.
-  const Sh9 c = sh9_shader_coefficients(sh);
-  EXPECT_NEAR(c[0].r, 0.7f, 1e-3f);
-  for (int i = 1; i < 9; ++i) EXPECT_NEAR(c[i].r, 0.0f, 1e-3f) << i;
+  // Band 0 only: the constant's projection is L x 2 sqrt(pi) (Y00 = 1 / (2 sqrt(pi)), 4 pi of solid angle).
+  EXPECT_NEAR(sh[0].r, 0.7 * 2 * std::sqrt(kPi), 2e-3);
+  for (int i = 1; i < 9; ++i) EXPECT_NEAR(sh[i].r, 0.0f, 1e-3f) << i;
 }
 
 TEST(Environment, ShOfAClampedCosineSkyGivesTheBandLimitedIrradiance) {
@@ -121,7 +120,7 @@ TEST(Environment, PrefilteringAConstantKeepsItAtEveryLevel) {
     EXPECT_EQ(image.height, (kSpecularBaseWidth >> level) / 2);
     for (const glm::vec3& c : image.pixels) ASSERT_NEAR(c.g, 0.4f, 1e-4f) << level;
   }
-  EXPECT_NEAR(env.irradiance_sh[0].g, 0.4f, 1e-3f);
+  for (const glm::vec3& c : env.irradiance.pixels) ASSERT_NEAR(c.g, 0.4f, 1e-3f);  // E / pi
 }
 
 TEST(Environment, PrefilteringBlursABrightSpotMoreAtHigherRoughness) {
