@@ -1,8 +1,8 @@
 // Image-based lighting data, CPU side and GL-free: an equirectangular radiance map, the built-in studio
 // environment, and what the fragment shader reads from it, computed once per environment: a GGX-prefiltered
 // mip chain for the specular term (roughness r at mip level r x (levels - 1), as the Khronos glTF Sample
-// Viewer), 9 spherical-harmonic coefficients of the diffuse irradiance (Ramamoorthi & Hanrahan 2001), and
-// the split-sum BRDF lookup table (Karis 2013), shared by every environment.
+// Viewer), the diffuse irradiance from 9 spherical-harmonic coefficients (Ramamoorthi & Hanrahan 2001) baked
+// into a small map, and the split-sum BRDF lookup table (Karis 2013), shared by every environment.
 #pragma once
 
 #include <glm/glm.hpp>

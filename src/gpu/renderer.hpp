@@ -39,7 +39,8 @@ struct RenderOptions {
 };
 
 // Per-fragment colour (mesh.frag): the glTF 2.0 metallic-roughness BRDF (Appendix B) with all five
-// material textures, lit by options.shading's lights (plus the scene's KHR_lights_punctual lights),
+// material textures, lit by options.shading's lights (plus the scene's KHR_lights_punctual lights) and its
+// environment (shaders/ibl.glsl, the HAS_IBL variants; uploaded once per environment),
 // exposed, tone mapped and sRGB-encoded. Opaque and MASK draws first, then BLEND primitives sorted back
 // to front by their centre's view depth, depth test on and depth writes off.
 class Renderer {
