@@ -143,7 +143,7 @@ class Renderer {
     glm::vec3 eye{0.0f}, ambient{0.0f};
     GLint skinning = 0, tone_mapping = 0, debug_view = 0;
     float exposure = 1.0f;
-    bool ibl = false;  // an environment lights this frame (the HAS_IBL variants)
+    bool ibl = false;                  // an environment lights this frame (the HAS_IBL variants)
     PunctualLight lights[kMaxLights];  // gathered in scene order, before sorting by type
     int light_count = 0, directional_count = 0, point_end = 0;
     glm::vec3 light_color[kMaxLights], light_position[kMaxLights], light_direction[kMaxLights];

@@ -60,9 +60,10 @@ TEST_F(GpuShaderLint, IblVariantValidates) {
   };
   std::string mesh = read(fs::path(GLSKIN_SHADER_DIR) / "mesh.frag");
   const size_t line_end = mesh.find('\n') + 1;
-  mesh.insert(line_end, "#define HAS_METALLIC_ROUGHNESS_TEXTURE\n#define HAS_NORMAL_TEXTURE\n"
-                        "#define HAS_OCCLUSION_TEXTURE\n#define HAS_EMISSIVE_TEXTURE\n#define HAS_IBL\n" +
-                            read(fs::path(GLSKIN_SHADER_DIR) / "ibl.glsl"));
+  mesh.insert(line_end,
+              "#define HAS_METALLIC_ROUGHNESS_TEXTURE\n#define HAS_NORMAL_TEXTURE\n"
+              "#define HAS_OCCLUSION_TEXTURE\n#define HAS_EMISSIVE_TEXTURE\n#define HAS_IBL\n" +
+                  read(fs::path(GLSKIN_SHADER_DIR) / "ibl.glsl"));
   const fs::path variant = fs::path(GLSKIN_LINT_SCRATCH) / "mesh_ibl.frag";
   std::ofstream(variant) << mesh;
   std::string log;
