@@ -59,4 +59,7 @@ glskin_install_library(glskin_gpu gpu HEADERS
   gpu/gl_functions.inc
   gpu/gpu_asset.hpp
   gpu/morph_selection.hpp
-  gpu/skinning.hpp)
+  gpu/skinning.hpp
+  gpu/shading_options.hpp
+  gpu/environment.hpp
+  gpu/environment_textures.hpp)
