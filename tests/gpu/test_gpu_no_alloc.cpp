@@ -3,10 +3,12 @@
 // (tests/support/count_allocations.hpp).
 #include <gtest/gtest.h>
 
+#include <memory>
 #include <vector>
 
 #include "../support/count_allocations.hpp"
 #include "gpu/debug_lines.hpp"
+#include "gpu/environment.hpp"
 #include "gpu/renderer.hpp"
 #include "gpu_test_util.hpp"
 
@@ -58,4 +60,33 @@ TEST(GpuNoAlloc, FramesAfterWarmUpAllocateNothing) {
 }
 
 }  // namespace
+// With image-based lighting: the environment's textures are uploaded on the first frame only (the same
+// shared environment every frame), so frames after warm-up still allocate nothing.
+TEST(GpuNoAlloc, FramesWithAnEnvironmentAllocateNothingAfterWarmUp) {
+  test::Gpu& g = test::gpu();
+  ASSERT_EQ(g.error, "");
+  const scene::Asset asset = test::two_joint_tube();
+  anim::Pose pose = test::bent_pose(asset, 10.0f);
+  const anim::Pose other = test::bent_pose(asset, 60.0f);
+  Renderer renderer(g.gl);
+  ASSERT_EQ(renderer.upload(asset), "");
+  RenderOptions options;
+  options.width = 80;
+  options.height = 60;
+  options.shading.environment =
+      std::make_shared<PrefilteredEnvironment>(prefilter_environment(make_studio_environment(128), "studio"));
+  const Camera camera = frame_bounds({-1, 0, -0.3f}, {0.3f, 2, 0.3f}, 80.0f / 60.0f);
+  std::vector<uint8_t> image;
+  const anim::Pose bent = test::bent_pose(asset, 10.0f);
+  auto frame_in_place = [&](int i) {
+    pose.palettes[0][1] = (i % 2 == 0 ? other : bent).palettes[0][1];
+    EXPECT_TRUE(renderer.draw(asset, 0, pose, camera, options).empty());
+    renderer.framebuffer().read_rgba(image);
+  };
+  for (int i = 0; i < 3; ++i) frame_in_place(i);  // warm-up: shaders, the environment's textures, vectors
+  const size_t before = g_allocations;
+  for (int i = 0; i < 5; ++i) frame_in_place(i);
+  EXPECT_EQ(g_allocations - before, 0u);
+}
+
 }  // namespace glskin::gpu
