@@ -101,9 +101,19 @@ class Evaluator {
     int arcs[4];
     int out[4];
     int lanes;
+    bool shared;  // all four lanes on one timeline
+    // When shared: float offsets into set_keys_ (per key, the four lanes' x, then y, z, w: 16 floats) and
+    // set_arcs_ (per key interval, the four angles, then the four signed θ/sin θ: 8 floats), so the lanes
+    // load without a transpose, as ozz-animation's SoA tracks.
+    int keys, arc_soa;
+  };
+  // Consecutive vec3 channels [begin, end) on one timeline: its interval and fraction are read once for all
+  // of them (a baked clip keys every channel at the same times: one run per animation).
+  struct Vec3Run {
+    int timeline, begin, end;
   };
   struct AnimationChannels {
-    Range generic, vec3, rotation, constant, timelines, rotation_sets;
+    Range generic, vec3, rotation, constant, timelines, rotation_sets, vec3_runs;
   };
 
   // A palette entry fed by a node's world matrix: palettes[skin][joint] = world × inverse_bind.
@@ -112,8 +122,18 @@ class Evaluator {
     int inverse_bind;  // index into inverse_bind_
   };
 
+  // One node of the world pass, everything it needs named up front: built by build_steps() whenever the
+  // nodes (restrict_world) or their kind (a matrix node animated by the selected clip) change.
+  struct WorldStep {
+    int node;
+    int parent;  // -1: a root
+    int local;   // float offset of its R·S lane in local_soa_, or -1: the node's matrix instead
+    int uses_begin, uses_end;  // its palette entries in joint_uses_
+  };
+  void build_steps();
+
   void select(int animation);
-  // The local R·S matrices of every node into local_soa_ (evaluator_world.cpp).
+  // The local R·S matrices of the world pass's TRS nodes into local_soa_ (evaluator_world.cpp).
   void local_matrices();
   // World matrices in order_, and with `palettes` each joint's palette entries right after its world
   // matrix (while it is in registers): finish() = this with palettes, update_world() without.
@@ -132,9 +152,11 @@ class Evaluator {
   std::vector<std::vector<int>> skin_joints_;  // per skin: joint node, -1 when out of range
   std::vector<Channel> channels_;              // valid channels not on a fast path below, back to back
   std::vector<Timeline> timelines_;
-  std::vector<LinearChannel> vec3_channels_;
+  std::vector<LinearChannel> vec3_channels_;  // per animation, in runs of one timeline (vec3_runs_)
+  std::vector<Vec3Run> vec3_runs_;
   std::vector<LinearChannel> rotation_channels_;
   std::vector<RotationSet> rotation_sets_;  // rotation_channels_ in sets of four, per animation
+  std::vector<float> set_keys_, set_arcs_;  // shared sets' keys and arcs, structure of arrays
   std::vector<ConstantChannel> constant_channels_;
   std::vector<RotationArc> arcs_;  // per LINEAR rotation channel, per key interval, back to back
   std::vector<AnimationChannels> animation_channels_;  // per animation: its ranges in the four lists
@@ -146,10 +168,14 @@ class Evaluator {
   std::vector<JointUse> joint_uses_;      // by node, back to back: the palette entries a node feeds
   std::vector<int> joint_uses_begin_;     // per node, plus one past the end
   std::vector<JointUse> unbound_joints_;  // joints naming no node: identity × inverse bind
-  // Per block of 4 nodes (n / 4), the 9 entries of R·S (column c, row r at (3c + r) × 4), one lane per
-  // node (n % 4): structure of arrays, so four nodes' quaternions become matrices in one pass.
+  // Per block of 4 TRS nodes of the world pass (trs_nodes_[4b .. 4b + 3]), the 9 entries of R·S (column c,
+  // row r at (3c + r) × 4), one lane per node: structure of arrays, so four nodes' quaternions become
+  // matrices in one pass. A short last block repeats its last node.
   std::vector<float> local_soa_;
-  int current_ = -2;  // the animation pose_.local was last reset for
+  std::vector<int> trs_nodes_;
+  std::vector<WorldStep> steps_;          // world_order_ as the world pass walks it
+  std::vector<glm::mat4*> palette_data_;  // pose_.palettes[s].data(), refreshed by each world pass
+  int current_ = -2;                      // the animation pose_.local was last reset for
 };
 
 }  // namespace glskin::anim

@@ -48,6 +48,10 @@ CommandSpec make_spec() {
           {"depth", "",
            "per frame a 16-bit PNG of the depth in millimetres (<pattern> with depth_ before the number; "
            "0 = nothing drawn), pixel-aligned with the colour frame"},
+          {"id-mask", "PATTERN",
+           "per frame a 16-bit PNG of primitive ids, pixel-aligned with the colour frame (0 = background, "
+           "id = 1 + draw index, single-sampled: see docs/annotations.md), e.g. out/mask_%04d.png, and the "
+           "table of ids <pattern> with ids for the number, .json"},
           {"video", "FILE",
            "also (or, without --output, only) write the frames as a video at --fps: .mp4 (H.264, yuv420p), "
            ".webm (VP9), .gif (one palette per clip, dithered) or .png (APNG, lossless)"},
@@ -57,7 +61,12 @@ CommandSpec make_spec() {
            "render only frames i with i mod N = K (K from 0; default GLSKIN_SHARD/GLSKIN_SHARDS): N "
            "shards together write exactly the frames of one run (no contact sheet)"},
           {"quiet", "", "print nothing but errors"},
-          {"timings", "", "print the mean cost per frame of each stage (evaluate, draw, read back, write)"},
+          {"timings", "",
+           "print where the time goes: start-up (load, context, shader compile, first frame) and per frame "
+           "(evaluate, skin upload, draw, MSAA resolve, read back, PNG encode, file write)"},
+          {"no-pipeline", "",
+           "draw, read back and write each frame in turn on one thread (default: read back through a ring "
+           "of pixel buffers and write PNGs on a worker thread; the same files)"},
           {"skinning", "lbs|dqs", "linear blend (default) or dual-quaternion skinning in the vertex shader"},
           {"crowd", "N", "draw N instances on a grid, each at its own time offset (one palette buffer)"},
           {"crowd-spacing", "S", "grid step of the crowd (default 1.5 x the model's width)"},
@@ -86,6 +95,7 @@ std::string parse_render_job(const ParsedArgs& opt, bool read_environment, Rende
   job.load = load_options(opt);
   job.quiet = opt.has("quiet");
   job.timings = opt.has("timings");
+  job.pipeline = !opt.has("no-pipeline");
   job.overwrite = opt.has("overwrite");
   job.contact_sheet = !opt.has("no-contact-sheet");
   job.animation = opt.value_or("animation", "");
@@ -144,6 +154,12 @@ std::string parse_render_job(const ParsedArgs& opt, bool read_environment, Rende
   job.depth = opt.has("depth");
   if (job.depth && opt.has("clips"))
     return "--clips all writes sheets: write depth per clip with --animation";
+  if (auto m = opt.value("id-mask")) {
+    if (job.crowd_mode) return "--id-mask draws one character's primitives: not with --crowd";
+    if (opt.has("clips")) return "--clips all writes sheets: write id masks per clip with --animation";
+    if (std::string e = job.id_mask.parse(*m); !e.empty()) return "--id-mask " + *m + ": " + e;
+    job.id_mask_text = *m;
+  }
   if (auto v = opt.value("video")) {
     job.video = *v;
     video::Format format;

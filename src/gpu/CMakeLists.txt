@@ -6,6 +6,7 @@ set(glskin_shaders
   skin.vert kSkinVert
   mesh.frag kMeshFrag
   ibl.glsl kIblGlsl
+  id.frag kIdFrag
   lines.vert kLinesVert
   lines.frag kLinesFrag
 )
@@ -33,6 +34,11 @@ add_library(glskin_gpu STATIC
   shader.cpp
   framebuffer.cpp
   depth_readback.cpp
+  id_pass.cpp
+  readback_ring.cpp
+  program_cache.cpp
+  disk_cache.cpp
+  mip_cache.cpp
   camera.cpp
   gpu_asset.cpp
   renderer.cpp

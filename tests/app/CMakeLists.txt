@@ -207,7 +207,8 @@ if(Python3_FOUND)
 endif()
 list(APPEND more_bad "skinning_unknown|--skinning cpu|render^${TENTACLE}^--skinning^cpu"
                      "crowd_option_without_crowd|needs --crowd|render^${TENTACLE}^--crowd-spacing^2"
-                     "crowd_bad_count|--crowd|render^${TENTACLE}^--crowd^many")
+                     "crowd_bad_count|--crowd|render^${TENTACLE}^--crowd^many"
+                     "crowd_bad_threads|--threads: expected a count|render^${TENTACLE}^--crowd^4^--threads^0")
 add_failure_cases(${more_bad})
 
 # --camera N: the file's cameras (tests/app/data/camera_quad.gltf, hand-made: a 1 x 0.5 quad at the origin,
@@ -306,6 +307,18 @@ if(NODE_EXECUTABLE)
   endforeach()
 endif()
 
+# The pipelined frame loop (PBO read-back ring, PNG writer thread) writes the synchronous loop's files byte for
+# byte; the user cache of program binaries and mipmaps changes no byte, cold, warm or damaged (issue 14).
+if(Python3_FOUND)
+  add_test(NAME app_render_pipeline_matches_synchronous
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/pipeline_check.py ${GLSKIN_BIN} ${TENTACLE}
+            ${CMAKE_SOURCE_DIR}/assets/pbr/textured.gltf ${CMAKE_CURRENT_BINARY_DIR}/pipeline)
+endif()
+# A crowd evaluated on 1 or 3 threads draws the same picture (each instance's palettes are its own).
+add_test(NAME app_crowd_threads_agree
+  COMMAND ${SAME_RENDER} ${GLSKIN_BIN} ${CMAKE_CURRENT_BINARY_DIR}/same crowd_threads
+          "${TENTACLE} --time 0.7 --size 160x160 --crowd 10" "--threads 1" "--threads 3")
+
 # Outputs are whole or absent (issue 18): SIGINT / SIGTERM stop a render after the current frame, leaving
 # only complete PNGs (each decoded and CRC-checked) and no temporaries; a second SIGINT exits at once.
 if(Python3_FOUND)
@@ -345,6 +358,9 @@ if(Python3_FOUND)
     COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/batch_resume_check.py ${GLSKIN_BIN} ${CMAKE_SOURCE_DIR}
             ${CMAKE_CURRENT_BINARY_DIR}/batch_resume)
   set_tests_properties(app_batch_interrupted_resumed_and_sharded PROPERTIES TIMEOUT 300)
+  add_test(NAME app_batch_pose_jobs_share_their_model
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/batch_pose_check.py ${GLSKIN_BIN} ${TENTACLE}
+            ${CMAKE_SOURCE_DIR}/assets/humanoid.gltf ${CMAKE_CURRENT_BINARY_DIR}/batch_pose)
   add_test(NAME app_batch_failed_job_is_reported
     COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/batch_failure_check.py ${GLSKIN_BIN} ${TENTACLE}
             ${CMAKE_CURRENT_BINARY_DIR}/batch_failure)
@@ -407,10 +423,27 @@ if(Python3_FOUND)
   add_test(NAME app_render_annotations_match_independent_projection
     COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/annotations_check.py ${GLSKIN_BIN} ${TENTACLE}
             ${CMAKE_CURRENT_BINARY_DIR}/annotations)
+  # The "occluded" flag against a ray cast through the skinned triangles (tentacle from above and the side).
+  add_test(NAME app_render_annotations_occlusion_matches_ray_cast
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/occlusion_check.py ${GLSKIN_BIN} ${TENTACLE}
+            ${CMAKE_CURRENT_BINARY_DIR}/occlusion)
 endif()
 add_failure_cases(
   "annotations_with_crowd|--annotations describes one character|render^${TENTACLE}^--crowd^2^--annotations^${BAD_DIR}/a.json"
   "annotations_with_clips|write annotations per clip|render^${TENTACLE}^--clips^all^--annotations^${BAD_DIR}/a.json")
+
+# --id-mask: primitive ids of two quads written by the test, against their projected rectangles and the
+# colour frame's coverage; the id table; a batch job writes the same bytes.
+if(Python3_FOUND)
+  add_test(NAME app_render_id_mask_matches_projected_quads
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/mask_check.py ${GLSKIN_BIN}
+            ${CMAKE_CURRENT_BINARY_DIR}/id_mask)
+endif()
+add_failure_cases(
+  "id_mask_with_crowd|--id-mask draws one character's primitives: not with --crowd|render^${TENTACLE}^--crowd^2^--id-mask^${BAD_DIR}/m_%d.png"
+  "id_mask_with_clips|write id masks per clip|render^${TENTACLE}^--clips^all^--id-mask^${BAD_DIR}/m_%d.png"
+  "id_mask_without_number|--id-mask ${BAD_DIR}/m.png: rendering 3 frames needs a frame number|render^${TENTACLE}^--frames^3^--id-mask^${BAD_DIR}/m.png^--output^${BAD_DIR}/c_%d.png"
+  "id_mask_bad_pattern|--id-mask ${BAD_DIR}/m_%s.png: |render^${TENTACLE}^--id-mask^${BAD_DIR}/m_%s.png")
 
 # --depth: 16-bit millimetre depth of a quad at a known distance, perspective and orthographic.
 if(Python3_FOUND)
