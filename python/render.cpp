@@ -2,6 +2,7 @@
 
 #include "app/camera_option.hpp"
 #include "app/cli.hpp"
+#include "app/environment_option.hpp"
 #include "app/frame_annotation.hpp"
 #include "app/pose_source.hpp"
 #include "context/context.hpp"
@@ -93,6 +94,9 @@ py::object render(const std::shared_ptr<const scene::Asset>& asset, int clip, fl
       gpu::RenderOptions render_options;
       render_options.width = width;
       render_options.height = height;
+      // glskin render's default shading: the studio environment in place of the constant ambient.
+      render_options.shading.environment = app::studio_environment();
+      render_options.shading.ambient = 0.0f;
       gpu::Renderer renderer(gl);
       if (error = renderer.upload(*asset); !error.empty()) return;
       const anim::Pose& pose = poses.evaluate(time);

@@ -7,6 +7,7 @@
 #include "app/model_options.hpp"
 #include "app/render_frames.hpp"
 #include "app/stopwatch.hpp"
+#include "gpu/environment.hpp"
 #include "gpu/mip_cache.hpp"
 #include "gpu/program_cache.hpp"
 #include "image/png_io.hpp"
@@ -56,7 +57,12 @@ void print_summary(const RenderJob& job, const RenderPlan& plan, const FrameSink
 
 // Where the time of a run goes. Per-frame figures are means over the frames after the first, on the
 // frame loop's thread; the PNG writer's on its own line (off the critical path when it has a thread).
-void print_timings(const RenderStats& stats, const StartupTimes& startup) {
+void print_timings(const RenderStats& stats, const StartupTimes& startup,
+                   const gpu::ShadingOptions& shading) {
+  if (shading.environment)
+    std::printf("environment %s: load %.1f ms, prefilter %.1f ms (once per process)\n",
+                shading.environment->name.c_str(), 1000.0 * shading.environment->load_seconds,
+                1000.0 * shading.environment->prefilter_seconds);
   const gpu::ProgramCacheStats& cache = gpu::program_cache_stats();
   const std::string dir = gpu::program_cache_dir();
   std::string cache_note;
@@ -200,7 +206,7 @@ int run_render(const Args& args) {
       return interrupt_exit_code();
     }
     if (!job.quiet) print_summary(pass.job, pass.plan, pass.sinks, session, stats);
-    if (job.timings) print_timings(stats, startup);
+    if (job.timings) print_timings(stats, startup, job.render.shading);
   }
   if (job.all_clips) {
     if (std::string e = image::write_png(overview, clip_overview(rows)); !e.empty())

@@ -5,6 +5,7 @@ set(GLSKIN_SHADER_DIR ${CMAKE_SOURCE_DIR}/shaders)
 set(glskin_shaders
   skin.vert kSkinVert
   mesh.frag kMeshFrag
+  ibl.glsl kIblGlsl
   id.frag kIdFrag
   lines.vert kLinesVert
   lines.frag kLinesFrag
@@ -47,6 +48,11 @@ add_library(glskin_gpu STATIC
   ground.cpp
   skin_capture.cpp
   shading_options.cpp
+  environment.cpp
+  environment_sh.cpp
+  environment_prefilter.cpp
+  brdf_lut.cpp
+  environment_textures.cpp
   morph_selection.cpp
   ${glskin_shader_sources}
 )
@@ -62,4 +68,7 @@ glskin_install_library(glskin_gpu gpu HEADERS
   gpu/gl_functions.inc
   gpu/gpu_asset.hpp
   gpu/morph_selection.hpp
-  gpu/skinning.hpp)
+  gpu/skinning.hpp
+  gpu/shading_options.hpp
+  gpu/environment.hpp
+  gpu/environment_textures.hpp)

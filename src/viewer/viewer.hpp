@@ -5,6 +5,7 @@
 #include "gpu/skinning.hpp"
 
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
