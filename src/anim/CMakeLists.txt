@@ -2,6 +2,7 @@
 add_library(glskin_anim STATIC
   evaluator.cpp
   evaluator_world.cpp
+  hot.cpp
   pointer.cpp
   sample.cpp
 )

@@ -292,7 +292,7 @@ const Pose& Evaluator::evaluate(int animation, float time) {
   return finish();
 }
 
-GLSKIN_HOT void Evaluator::sample_local(int animation, float time) {
+GLSKIN_INLINE void Evaluator::sample_local_body(int animation, float time) {
   if (animation < 0 || animation >= static_cast<int>(asset_.animations.size())) animation = -1;
   if (animation != current_) select(animation);
 
@@ -480,6 +480,22 @@ GLSKIN_HOT void Evaluator::sample_local(int animation, float time) {
         std::copy(scratch, scratch + c.width, pose_.morph_weights[c.node].begin());
         break;
     }
+  }
+}
+
+// The two builds of sample_local_body (hot.hpp).
+struct Evaluator::SampleClones {
+  GLSKIN_AVX static void avx(Evaluator& e, int animation, float time) {
+    e.sample_local_body(animation, time);
+  }
+  static void baseline(Evaluator& e, int animation, float time) { e.sample_local_body(animation, time); }
+};
+
+void Evaluator::sample_local(int animation, float time) {
+  if (hot::use_avx()) {
+    SampleClones::avx(*this, animation, time);
+  } else {
+    SampleClones::baseline(*this, animation, time);
   }
 }
 

@@ -133,8 +133,17 @@ class Evaluator {
   void build_steps();
 
   void select(int animation);
-  // The local R·S matrices of the world pass's TRS nodes into local_soa_ (evaluator_world.cpp).
-  void local_matrices();
+  // The per-frame passes' bodies, each built for AVX and for baseline x86-64 by the nested structs (defined
+  // beside them; anim/hot.hpp) and picked per call by the CPU, or the baseline where a test forces it:
+  // sample_local, world_pass and update_palettes call them. local_matrices_body: the local R·S matrices of
+  // the world pass's TRS nodes into local_soa_ (world_pass_body's first step).
+  void sample_local_body(int animation, float time);
+  template <bool kAvx>
+  void world_pass_body(bool palettes);
+  void local_matrices_body();
+  void update_palettes_body();
+  struct SampleClones;
+  struct WorldClones;
   // World matrices in order_, and with `palettes` each joint's palette entries right after its world
   // matrix (while it is in registers): finish() = this with palettes, update_world() without.
   void world_pass(bool palettes);

@@ -97,7 +97,7 @@ void Evaluator::update_world() {
   world_pass(false);
 }
 
-GLSKIN_HOT void Evaluator::local_matrices() {
+GLSKIN_INLINE void Evaluator::local_matrices_body() {
   static_assert(sizeof(scene::Transform) == 10 * sizeof(float));
   static_assert(offsetof(scene::Transform, rotation) == 3 * sizeof(float) &&
                 offsetof(scene::Transform, scale) == 7 * sizeof(float));
@@ -148,9 +148,26 @@ GLSKIN_HOT void Evaluator::local_matrices() {
 #endif
 }
 
-GLSKIN_HOT void Evaluator::world_pass(bool palettes) {
+// The two builds of the passes (hot.hpp).
+struct Evaluator::WorldClones {
+  [[gnu::noinline]] GLSKIN_AVX static void local_matrices_avx(Evaluator& e) { e.local_matrices_body(); }
+  [[gnu::noinline]] static void local_matrices_baseline(Evaluator& e) { e.local_matrices_body(); }
+  GLSKIN_AVX static void world_pass_avx(Evaluator& e, bool palettes);
+  static void world_pass_baseline(Evaluator& e, bool palettes);
+  GLSKIN_AVX static void update_palettes_avx(Evaluator& e);
+  static void update_palettes_baseline(Evaluator& e);
+};
+
+template <bool kAvx>
+GLSKIN_INLINE void Evaluator::world_pass_body(bool palettes) {
   static const glm::mat4 kIdentity(1.0f);
-  local_matrices();
+  // A call, not inlined (noinline above): inlined, the world pass below spills more (measured by callgrind:
+  // 37 instructions a frame more on CesiumMan).
+  if constexpr (kAvx) {
+    WorldClones::local_matrices_avx(*this);
+  } else {
+    WorldClones::local_matrices_baseline(*this);
+  }
   glm::mat4* world = pose_.world.data();
   const scene::Transform* local = pose_.local.data();
   const float* soa = local_soa_.data();
@@ -243,7 +260,7 @@ GLSKIN_HOT void Evaluator::world_pass(bool palettes) {
       pose_.palettes[use.skin][use.joint] = affine_mul(kIdentity, inverse_bind_[use.inverse_bind]);
 }
 
-GLSKIN_HOT void Evaluator::update_palettes() {
+GLSKIN_INLINE void Evaluator::update_palettes_body() {
   static const glm::mat4 kIdentity(1.0f);
   const glm::mat4* world = pose_.world.data();
   for (size_t s = 0; s < skin_joints_.size(); ++s) {
@@ -253,6 +270,38 @@ GLSKIN_HOT void Evaluator::update_palettes() {
     const size_t count = skin_joints_[s].size();
     for (size_t j = 0; j < count; ++j)
       palette[j] = affine_mul(joints[j] >= 0 ? world[joints[j]] : kIdentity, inverse_bind[j]);
+  }
+}
+
+void Evaluator::WorldClones::world_pass_avx(Evaluator& e, bool palettes) {
+  e.world_pass_body<true>(palettes);
+}
+
+void Evaluator::WorldClones::world_pass_baseline(Evaluator& e, bool palettes) {
+  e.world_pass_body<false>(palettes);
+}
+
+void Evaluator::WorldClones::update_palettes_avx(Evaluator& e) {
+  e.update_palettes_body();
+}
+
+void Evaluator::WorldClones::update_palettes_baseline(Evaluator& e) {
+  e.update_palettes_body();
+}
+
+void Evaluator::world_pass(bool palettes) {
+  if (hot::use_avx()) {
+    WorldClones::world_pass_avx(*this, palettes);
+  } else {
+    WorldClones::world_pass_baseline(*this, palettes);
+  }
+}
+
+void Evaluator::update_palettes() {
+  if (hot::use_avx()) {
+    WorldClones::update_palettes_avx(*this);
+  } else {
+    WorldClones::update_palettes_baseline(*this);
   }
 }
 

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 
+#include "anim/hot.hpp"
 #include "skin/morph.hpp"
 #include "skin/simd.hpp"
 
@@ -223,13 +224,13 @@ void dual_quat_palette(const std::vector<glm::mat4>& palette, std::vector<math::
   }
 }
 
-// Built for AVX and for baseline x86-64, picked by the CPU at load time (as skin_primitive).
-#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && !defined(__SANITIZE_ADDRESS__)
-[[gnu::target_clones("avx", "default")]]
-#endif
-void skin_primitive_dqs(const scene::Primitive& prim, const std::vector<glm::mat4>& palette,
-                        const std::vector<float>& morph_weights, std::vector<glm::vec3>& positions,
-                        std::vector<glm::vec3>* normals) {
+namespace {
+
+GLSKIN_INLINE void skin_primitive_dqs_body(const scene::Primitive& prim,
+                                           const std::vector<glm::mat4>& palette,
+                                           const std::vector<float>& morph_weights,
+                                           std::vector<glm::vec3>& positions,
+                                           std::vector<glm::vec3>* normals) {
   thread_local Scratch scratch;
   const size_t count = prim.positions.size();
   const bool with_normals = normals != nullptr && prim.normals.size() == count;
@@ -372,6 +373,31 @@ void skin_primitive_dqs(const scene::Primitive& prim, const std::vector<glm::mat
   }
 #endif
   for (size_t v = 0; v < count; ++v) skin_vertex(v);
+}
+
+// Built for AVX and for baseline x86-64 (anim/hot.hpp), picked per call by the CPU.
+GLSKIN_AVX void skin_primitive_dqs_avx(const scene::Primitive& prim, const std::vector<glm::mat4>& palette,
+                                       const std::vector<float>& morph_weights,
+                                       std::vector<glm::vec3>& positions, std::vector<glm::vec3>* normals) {
+  skin_primitive_dqs_body(prim, palette, morph_weights, positions, normals);
+}
+
+void skin_primitive_dqs_baseline(const scene::Primitive& prim, const std::vector<glm::mat4>& palette,
+                                 const std::vector<float>& morph_weights, std::vector<glm::vec3>& positions,
+                                 std::vector<glm::vec3>* normals) {
+  skin_primitive_dqs_body(prim, palette, morph_weights, positions, normals);
+}
+
+}  // namespace
+
+void skin_primitive_dqs(const scene::Primitive& prim, const std::vector<glm::mat4>& palette,
+                        const std::vector<float>& morph_weights, std::vector<glm::vec3>& positions,
+                        std::vector<glm::vec3>* normals) {
+  if (hot::use_avx()) {
+    skin_primitive_dqs_avx(prim, palette, morph_weights, positions, normals);
+  } else {
+    skin_primitive_dqs_baseline(prim, palette, morph_weights, positions, normals);
+  }
 }
 
 }  // namespace glskin::skin

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "anim/hot.hpp"
 #include "skin/morph.hpp"
 #include "skin/simd.hpp"
 
@@ -105,15 +106,9 @@ inline void add_influences_simd(__m128 m[4], const glm::u16vec4& joints, const g
 }
 #endif
 
-}  // namespace
-
-// Built for AVX and for baseline x86-64, picked by the CPU at load time (as the evaluator's passes).
-#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && !defined(__SANITIZE_ADDRESS__)
-[[gnu::target_clones("avx", "default")]]
-#endif
-void skin_primitive(const scene::Primitive& prim, const std::vector<glm::mat4>& palette,
-                    const std::vector<float>& morph_weights, std::vector<glm::vec3>& positions,
-                    std::vector<glm::vec3>* normals) {
+GLSKIN_INLINE void skin_primitive_body(const scene::Primitive& prim, const std::vector<glm::mat4>& palette,
+                                       const std::vector<float>& morph_weights,
+                                       std::vector<glm::vec3>& positions, std::vector<glm::vec3>* normals) {
   const size_t count = prim.positions.size();
   const bool with_normals = normals != nullptr && prim.normals.size() == count;
   positions.resize(count);
@@ -160,6 +155,31 @@ void skin_primitive(const scene::Primitive& prim, const std::vector<glm::mat4>& 
     if (eight) add_influences(m, prim.joints1[v], prim.weights1[v], palette);
     positions[v] = glm::vec3(m[0]) * p.x + glm::vec3(m[1]) * p.y + glm::vec3(m[2]) * p.z + glm::vec3(m[3]);
     if (with_normals) (*normals)[v] = transform_normal(m, n);
+  }
+}
+
+// Built for AVX and for baseline x86-64 (anim/hot.hpp), picked per call by the CPU.
+GLSKIN_AVX void skin_primitive_avx(const scene::Primitive& prim, const std::vector<glm::mat4>& palette,
+                                   const std::vector<float>& morph_weights, std::vector<glm::vec3>& positions,
+                                   std::vector<glm::vec3>* normals) {
+  skin_primitive_body(prim, palette, morph_weights, positions, normals);
+}
+
+void skin_primitive_baseline(const scene::Primitive& prim, const std::vector<glm::mat4>& palette,
+                             const std::vector<float>& morph_weights, std::vector<glm::vec3>& positions,
+                             std::vector<glm::vec3>* normals) {
+  skin_primitive_body(prim, palette, morph_weights, positions, normals);
+}
+
+}  // namespace
+
+void skin_primitive(const scene::Primitive& prim, const std::vector<glm::mat4>& palette,
+                    const std::vector<float>& morph_weights, std::vector<glm::vec3>& positions,
+                    std::vector<glm::vec3>* normals) {
+  if (hot::use_avx()) {
+    skin_primitive_avx(prim, palette, morph_weights, positions, normals);
+  } else {
+    skin_primitive_baseline(prim, palette, morph_weights, positions, normals);
   }
 }
 

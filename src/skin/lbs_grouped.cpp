@@ -1,5 +1,6 @@
 #include "skin/lbs_grouped.hpp"
 
+#include "anim/hot.hpp"
 #include "skin/lbs.hpp"
 #include "skin/morph.hpp"
 #include "skin/simd.hpp"
@@ -144,10 +145,6 @@ template <bool kNormals>
   skin_group_avx<4, kNormals>(g.groups[3], palette, s.positions, s.normals, out_positions, out_normals);
 }
 
-bool cpu_has_avx() {
-  static const bool avx = __builtin_cpu_supports("avx");
-  return avx;
-}
 #endif
 #endif
 
@@ -169,7 +166,7 @@ void skin_grouped(const scene::Primitive& prim, const LbsGroups& groups,
     }
     const float* matrices = &palette.data()[0][0][0];
 #if defined(GLSKIN_LBS_AVX)
-    if (allow_avx && cpu_has_avx()) {
+    if (allow_avx && hot::use_avx()) {
       if (with_normals) {
         skin_groups_avx<true>(groups, matrices, source, positions.data(), normals->data());
       } else {

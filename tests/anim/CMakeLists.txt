@@ -13,3 +13,12 @@ if(GLSKIN_HAVE_SAMPLES AND TARGET glskin_gltf)
   gtest_discover_tests(test_anim_samples TEST_PREFIX "anim_samples." DISCOVERY_TIMEOUT 60
                        PROPERTIES LABELS samples)
 endif()
+
+# The AVX and baseline builds of the evaluator's and CPU skinning's passes, bit for bit on the bundled assets.
+if(TARGET glskin_gltf)
+  add_executable(test_anim_isa_clones test_isa_clones.cpp)
+  target_link_libraries(test_anim_isa_clones PRIVATE glskin_anim glskin_skin glskin_gltf GTest::gtest_main)
+  target_include_directories(test_anim_isa_clones PRIVATE ${CMAKE_SOURCE_DIR}/src)
+  target_compile_definitions(test_anim_isa_clones PRIVATE GLSKIN_ASSETS_DIR="${CMAKE_SOURCE_DIR}/assets")
+  gtest_discover_tests(test_anim_isa_clones TEST_PREFIX "anim_isa_clones." DISCOVERY_TIMEOUT 60)
+endif()
