@@ -8,7 +8,7 @@ add_executable(bench_anim bench_anim.cpp)
 target_link_libraries(bench_anim PRIVATE glskin_skin benchmark::benchmark)
 
 add_executable(bench_count bench_count.cpp)
-target_link_libraries(bench_count PRIVATE glskin_skin glskin_gltf)
+target_link_libraries(bench_count PRIVATE glskin_skin glskin_gltf glskin_anim_blend)
 
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/ik/CMakeLists.txt)
   add_subdirectory(ik)

@@ -3,7 +3,8 @@
 // `valgrind --tool=callgrind --collect-atstart=no`. Outside valgrind it prints ns per frame too.
 //
 //   bench_count PHASE FRAMES [MODEL [ANIMATION]]
-//   PHASE: frame | render | seek | sample | hierarchy | palette | lbs | lbs-grouped | dqs
+//   PHASE: frame | render | seek | sample | hierarchy | palette | lbs | lbs-grouped | dqs | blend |
+//          blend-render | crossfade | crossfade-render
 //
 // MODEL: a joint count (the generated rig of bench/rig.hpp, default 64), `character` (the generated
 // 43-joint, 58-node character of bench/character.hpp, clips 0 dance, 1 run, 2 idle) or a .gltf/.glb file.
@@ -11,7 +12,11 @@
 // frame = sample + hierarchy + palette at 60 Hz forward playback (looping); render = the same with the world
 // pass restricted to anim::render_nodes (joints, mesh, camera and light nodes); seek = the frame at
 // pseudo-random times; lbs/dqs = CPU skinning of the mesh with normals; lbs-grouped = LBS with the vertices
-// grouped by influence count beforehand (skin/lbs_grouped.hpp).
+// grouped by influence count beforehand (skin/lbs_grouped.hpp); blend = a 50/50 blend of ANIMATION and the
+// next clip (the same one where there is one clip) by anim::BlendEvaluator, crossfade = a fade from ANIMATION
+// to the next clip over the whole run, both at 60 Hz forward; -render = the same with the world pass
+// restricted to anim::render_nodes, as `glskin render --blend / --crossfade`.
+#include "anim/blend/blend_evaluator.hpp"
 #include "anim/evaluator.hpp"
 #include "character.hpp"
 #include "gltf/load.hpp"
@@ -95,6 +100,27 @@ int main(int argc, char** argv) {
   skin::skin_primitive_grouped(*prim, groups, palette, {}, positions, &normals);
   const int probe = std::min(5, static_cast<int>(asset.nodes.size()) - 1);
 
+  // The blend phases' evaluator, prepared (and warmed up) before the measured loop.
+  const bool blending = phase.rfind("blend", 0) == 0 || phase.rfind("crossfade", 0) == 0;
+  anim::BlendEvaluator blender;
+  if (blending) {
+    const int next = (animation + 1) % static_cast<int>(asset.animations.size());
+    anim::BlendOptions options;
+    if (phase.rfind("blend", 0) == 0) {
+      options.blend = {{animation, 0.5f}, {next, 0.5f}};
+    } else {
+      options.has_crossfade = true;
+      options.crossfade = {animation, next, 0.0f, static_cast<float>(frames) / 60.0f, false};
+    }
+    if (const std::string e = blender.init(asset, options); !e.empty()) {
+      std::fprintf(stderr, "%s\n", e.c_str());
+      return 2;
+    }
+    if (phase.size() > 7 && phase.compare(phase.size() - 7, 7, "-render") == 0)
+      blender.restrict_world(anim::render_nodes(asset));
+    blender.evaluate(0.5f);
+  }
+
   float checksum = 0.0f;
   const auto start = std::chrono::steady_clock::now();
   CALLGRIND_START_INSTRUMENTATION;
@@ -102,6 +128,9 @@ int main(int argc, char** argv) {
   if (phase == "render") {  // the frame as a renderer needs it: world matrices of render_nodes only
     ev.restrict_world(anim::render_nodes(asset));
     for (int f = 0; f < frames; ++f) checksum += ev.evaluate(animation, times[f]).palettes[prim_skin][0][3].x;
+  } else if (blending) {
+    for (int f = 0; f < frames; ++f)
+      checksum += blender.evaluate(static_cast<float>(f) / 60.0f).palettes[prim_skin][0][3].x;
   } else if (phase == "frame" || phase == "seek") {
     for (int f = 0; f < frames; ++f) checksum += ev.evaluate(animation, times[f]).world[probe][3].x;
   } else if (phase == "sample") {

@@ -102,9 +102,9 @@ std::string PoseSource::init(const scene::Asset& asset, int animation, const Par
 }
 
 void PoseSource::restrict_world(std::vector<int> nodes) {
-  if (!evaluator_) return;
   nodes.insert(nodes.end(), chain_.nodes.begin(), chain_.nodes.end());  // IK reads and writes its chain
-  evaluator_->restrict_world(nodes);
+  if (evaluator_) evaluator_->restrict_world(nodes);
+  if (blender_) blender_->restrict_world(nodes);
 }
 
 const anim::Pose& PoseSource::evaluate(float time) {
@@ -122,7 +122,8 @@ const anim::Pose& PoseSource::evaluate(float time) {
   blended_ = blended;
   ik_result_ = anim::ik::solve_pose(chain_, blended_, target_, solver_, ik_options_, workspace_);
   solved_ = blended_.local;
-  anim::finish_pose(*asset_, solved_, blended_, &blended_.morph_weights);  // IK keeps the blend's face
+  anim::finish_pose(*asset_, solved_, blended_, &blended_.morph_weights,  // IK keeps the blend's face
+                    blender_->world_subset());
   return blended_;
 }
 

@@ -32,7 +32,7 @@ class PoseSource {
 
   // For a renderer: world matrices (and palettes) are then computed only for `nodes`, their ancestors and the
   // IK chain; the other nodes' world matrices are stale. Call after init(). `pose` never calls it: it prints
-  // every node. Blends evaluate every node still.
+  // every node. Single clips and blends alike (BlendEvaluator::restrict_world).
   void restrict_world(std::vector<int> nodes);
 
   bool blends() const { return blender_ != nullptr; }

@@ -1,5 +1,5 @@
 # Tests of glskin_anim_blend: the multi-clip robot rigs are built by hand in rig.hpp.
-foreach(name playback pose crossfade root_motion options no_alloc morph)
+foreach(name playback pose crossfade root_motion options no_alloc morph restrict)
   add_executable(test_blend_${name} test_${name}.cpp)
   target_link_libraries(test_blend_${name} PRIVATE glskin_anim_blend GTest::gtest_main)
   gtest_discover_tests(test_blend_${name} TEST_PREFIX "blend_${name}." DISCOVERY_TIMEOUT 60)

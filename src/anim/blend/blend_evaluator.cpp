@@ -29,6 +29,7 @@ constexpr float kFadeStep = 1.0f / 120.0f;
 
 std::string BlendEvaluator::init(const scene::Asset& asset, const BlendOptions& options) {
   asset_ = nullptr;
+  restricted_ = false;
   options_ = options;
   layers_.clear();
   std::vector<ClipWeight> clips;
@@ -83,6 +84,12 @@ std::string BlendEvaluator::init(const scene::Asset& asset, const BlendOptions& 
   asset_ = &asset;
   evaluate(0.0f);  // sizes the pose
   return {};
+}
+
+void BlendEvaluator::restrict_world(const std::vector<int>& nodes) {
+  if (!asset_) return;
+  restricted_ = !nodes.empty();
+  subset_ = restricted_ ? anim::world_subset(*asset_, nodes) : WorldSubset{};
 }
 
 void BlendEvaluator::sample_layer(Layer& layer) {
@@ -189,7 +196,7 @@ const Pose& BlendEvaluator::evaluate(float time) {
     layers_[0].motion.apply(character_, local_);
   }
 
-  finish_pose(*asset_, local_, pose_, &morph_);
+  finish_pose(*asset_, local_, pose_, &morph_, world_subset());
   return pose_;
 }
 

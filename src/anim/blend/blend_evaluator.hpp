@@ -3,6 +3,7 @@
 
 #include "anim/blend/blend.hpp"
 #include "anim/blend/blend_options.hpp"
+#include "anim/blend/finish_pose.hpp"
 #include "anim/blend/local_sampler.hpp"
 #include "anim/blend/morph_blend.hpp"
 #include "anim/blend/root_motion.hpp"
@@ -43,6 +44,13 @@ class BlendEvaluator {
   const Pose& pose() const { return pose_; }
   const PlanarMotion& character() const { return character_; }  // root motion at the last evaluate
 
+  // Restricts evaluate()'s world pass to `nodes` and their ancestors (finish_pose's WorldSubset): the other
+  // nodes' world matrices, and palette entries of joints among them, keep what they last held. For a
+  // renderer (anim::render_nodes); `pose` evaluates every node. An empty list restores all nodes. Call after
+  // init() (which drops it); allocates.
+  void restrict_world(const std::vector<int>& nodes);
+  const WorldSubset* world_subset() const { return restricted_ ? &subset_ : nullptr; }
+
  private:
   struct Layer {
     std::unique_ptr<LocalSampler> sampler;
@@ -66,6 +74,8 @@ class BlendEvaluator {
   std::vector<MorphLayer> morph_layers_;
   MorphWeights rest_morph_, additive_reference_morph_, morph_;
   PlanarMotion character_;
+  WorldSubset subset_;
+  bool restricted_ = false;
   Pose pose_;
 };
 

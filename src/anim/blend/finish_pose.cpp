@@ -20,9 +20,29 @@ size_t morph_target_count(const scene::Mesh& mesh) {
 
 }  // namespace
 
+WorldSubset world_subset(const scene::Asset& asset, const std::vector<int>& nodes) {
+  const int count = static_cast<int>(asset.nodes.size());
+  WorldSubset subset;
+  subset.needed.assign(asset.nodes.size(), 0);
+  for (int n : nodes)
+    for (int at = n; at >= 0 && at < count && !subset.needed[at]; at = asset.nodes[at].parent)
+      subset.needed[at] = 1;
+  std::vector<uint8_t> listed(asset.nodes.size(), 0);
+  for (int n : asset.node_order) {
+    if (n < 0 || n >= count) continue;
+    listed[n] = 1;
+    if (subset.needed[n]) subset.order.push_back(n);
+  }
+  for (int n = 0; n < count; ++n)
+    if (subset.needed[n] && !listed[n]) subset.unlisted.push_back(n);
+  return subset;
+}
+
 void finish_pose(const scene::Asset& asset, const std::vector<scene::Transform>& local, Pose& out,
-                 const MorphWeights* morph) {
+                 const MorphWeights* morph, const WorldSubset* subset) {
   const size_t node_count = asset.nodes.size();
+  // A subset needs every world matrix filled once, and one made for this asset.
+  if (subset && (out.world.size() != node_count || subset->needed.size() != node_count)) subset = nullptr;
   out.local.resize(node_count);
   const size_t given = std::min(node_count, local.size());
   std::copy(local.begin(), local.begin() + given, out.local.begin());
@@ -49,14 +69,20 @@ void finish_pose(const scene::Asset& asset, const std::vector<scene::Transform>&
     const scene::Node& node = asset.nodes[n];
     return node.has_matrix && same(out.local[n], node.rest) ? node.matrix : compose_trs(out.local[n]);
   };
-  // compute_hierarchy lists every node; a hand-made, shorter order leaves the rest as roots.
-  if (asset.node_order.size() < node_count)
-    for (size_t n = 0; n < node_count; ++n) out.world[n] = local_matrix(n);
-  for (int n : asset.node_order) {
-    if (n < 0 || n >= static_cast<int>(node_count)) continue;
+  const auto world_of = [&](int n) {
     const int p = asset.nodes[n].parent;
     const glm::mat4 m = local_matrix(n);
     out.world[n] = (p >= 0 && p < static_cast<int>(node_count)) ? affine_mul(out.world[p], m) : m;
+  };
+  if (subset) {  // as below, for the needed nodes only: the same values
+    for (int n : subset->unlisted) out.world[n] = local_matrix(n);
+    for (int n : subset->order) world_of(n);
+  } else {
+    // compute_hierarchy lists every node; a hand-made, shorter order leaves the rest as roots.
+    if (asset.node_order.size() < node_count)
+      for (size_t n = 0; n < node_count; ++n) out.world[n] = local_matrix(n);
+    for (int n : asset.node_order)
+      if (n >= 0 && n < static_cast<int>(node_count)) world_of(n);
   }
 
   out.palettes.resize(asset.skins.size());
@@ -66,6 +92,7 @@ void finish_pose(const scene::Asset& asset, const std::vector<scene::Transform>&
     palette.resize(skin.joints.size());
     for (size_t j = 0; j < skin.joints.size(); ++j) {
       const int joint = skin.joints[j];
+      if (subset && joint >= 0 && joint < static_cast<int>(node_count) && !subset->needed[joint]) continue;
       const glm::mat4 world =
           (joint >= 0 && joint < static_cast<int>(node_count)) ? out.world[joint] : glm::mat4(1.0f);
       palette[j] =

@@ -5,6 +5,7 @@
 #include "anim/pose.hpp"
 #include "scene/asset.hpp"
 
+#include <cstdint>
 #include <vector>
 
 namespace glskin::anim {
@@ -17,7 +18,22 @@ namespace glskin::anim {
 // A node with has_matrix whose local TRS is still exactly its rest TRS (no layer animated it) uses
 // its matrix, as the Evaluator does for a matrix node no channel drives.
 // Needs scene::compute_hierarchy. Allocates nothing once `out` has the asset's sizes (after one call).
+//
+// With `subset` (from world_subset), out.world is computed only for its nodes (once `out` has the asset's
+// sizes: the first call computes every node); the other nodes' world matrices, and the palette entries of
+// joints among them, keep whatever they last held, as Evaluator::restrict_world. The values computed are
+// the same bits as without it.
+struct WorldSubset;
 void finish_pose(const scene::Asset& asset, const std::vector<scene::Transform>& local, Pose& out,
-                 const MorphWeights* morph = nullptr);
+                 const MorphWeights* morph = nullptr, const WorldSubset* subset = nullptr);
+
+// The nodes finish_pose computes world matrices for when restricted to `nodes`: them and their ancestors.
+// For a renderer, which reads only anim::render_nodes. Out-of-range indices are ignored.
+struct WorldSubset {
+  std::vector<int> unlisted;    // the needed nodes missing from asset.node_order (roots there)
+  std::vector<int> order;       // asset.node_order less the nodes not needed
+  std::vector<uint8_t> needed;  // per node
+};
+WorldSubset world_subset(const scene::Asset& asset, const std::vector<int>& nodes);
 
 }  // namespace glskin::anim
