@@ -119,6 +119,7 @@ Evaluator::Evaluator(const scene::Asset& asset) : asset_(asset) {
   local_soa_.assign(static_cast<size_t>((node_count + 3) / 4) * 36, 0.0f);
   trs_nodes_.reserve(static_cast<size_t>(node_count) + 3);  // build_steps() then allocates nothing
   steps_.reserve(static_cast<size_t>(node_count));
+  static_world_.assign(static_cast<size_t>(node_count), 0);
   palette_data_.resize(asset.skins.size());
 
   skin_begin_.push_back(0);

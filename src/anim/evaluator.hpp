@@ -35,7 +35,10 @@ class Evaluator {
   // The two halves of evaluate(), for callers that edit the local pose in between (IK, blending).
   // sample_local fills pose().local and pose().morph_weights only (world and palettes are stale
   // until finish()). A node with a matrix and no TRS channel in the last sampled animation keeps
-  // using its matrix in finish(), whatever its local TRS says. None of these allocate.
+  // using its matrix in finish(), whatever its local TRS says; and as its world matrix (and palette entries)
+  // cannot change while the clip stays selected, finish() computes them once (with those of its matrix-node
+  // descendants that no channel drives), so edit the local pose, never pose().world or pose().palettes.
+  // None of these allocate.
   void sample_local(int animation, float time);
   Pose& mutable_pose() { return pose_; }
   // World matrices and palettes from pose().local: update_world() then update_palettes().
@@ -182,9 +185,18 @@ class Evaluator {
   // matrices in one pass. A short last block repeats its last node.
   std::vector<float> local_soa_;
   std::vector<int> trs_nodes_;
-  std::vector<WorldStep> steps_;          // world_order_ as the world pass walks it
-  std::vector<glm::mat4*> palette_data_;  // pose_.palettes[s].data(), refreshed by each world pass
-  int current_ = -2;                      // the animation pose_.local was last reset for
+  std::vector<WorldStep> steps_;  // world_order_ as the world pass walks it, static steps first
+  // Per node: a matrix node the clip does not drive under static nodes only (build_steps). Their world
+  // matrices and palette entries are computed by the first world pass with palettes after a build, then kept.
+  std::vector<uint8_t> static_world_;
+  int static_steps_ = 0;        // steps_[0, static_steps_) are the static nodes'
+  bool static_pending_ = true;  // the static steps (and unbound joints' palette entries) still to compute
+  // pose_.palettes[s].data(), for the world pass; refreshed when palette_owner_ is not this evaluator (its
+  // first pass, or a copy's: a copy's pointers would name the original's palettes).
+  std::vector<glm::mat4*> palette_data_;
+  const Evaluator* palette_owner_ = nullptr;
+  void refresh_palette_data();
+  int current_ = -2;  // the animation pose_.local was last reset for
 };
 
 }  // namespace glskin::anim

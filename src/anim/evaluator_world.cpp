@@ -67,10 +67,28 @@ void Evaluator::restrict_world(const std::vector<int>& nodes) {
   build_steps();
 }
 
+// Out of line: the world pass calls it once (its copy loop would otherwise cost that pass's every call a
+// realigned stack frame and alias checks, measured: ~20 instructions a call).
+[[gnu::noinline]] void Evaluator::refresh_palette_data() {
+  for (size_t s = 0; s < palette_data_.size(); ++s) palette_data_[s] = pose_.palettes[s].data();
+  palette_owner_ = this;
+}
+
 void Evaluator::build_steps() {
   steps_.clear();
   trs_nodes_.clear();
+  // Static nodes first: a matrix node no channel of the clip drives, under static nodes only, has a world
+  // matrix (and palette entries) that no frame changes. Their parents are static too, and every other
+  // node's parent comes before it either way, so the order stays parents-first.
   for (int n : world_order_) {
+    const int p = parent_[n];
+    static_world_[n] = use_matrix_[n] && (p < 0 || static_world_[p]) ? 1 : 0;
+    if (static_world_[n]) steps_.push_back({n, p, -1, joint_uses_begin_[n], joint_uses_begin_[n + 1]});
+  }
+  static_steps_ = static_cast<int>(steps_.size());
+  static_pending_ = true;
+  for (int n : world_order_) {
+    if (static_world_[n]) continue;
     WorldStep step{n, parent_[n], -1, joint_uses_begin_[n], joint_uses_begin_[n + 1]};
     if (!use_matrix_[n]) {
       const int at = static_cast<int>(trs_nodes_.size());
@@ -86,15 +104,6 @@ const Pose& Evaluator::finish_from(const std::vector<scene::Transform>& local) {
   const size_t count = std::min(local.size(), pose_.local.size());
   std::copy(local.begin(), local.begin() + static_cast<std::ptrdiff_t>(count), pose_.local.begin());
   return finish();
-}
-
-const Pose& Evaluator::finish() {
-  world_pass(true);
-  return pose_;
-}
-
-void Evaluator::update_world() {
-  world_pass(false);
 }
 
 GLSKIN_INLINE void Evaluator::local_matrices_body() {
@@ -173,13 +182,16 @@ GLSKIN_INLINE void Evaluator::world_pass_body(bool palettes) {
   const float* soa = local_soa_.data();
   const JointUse* uses = joint_uses_.data();
   const glm::mat4* inverse_bind = inverse_bind_.data();
+  if (palette_owner_ != this) refresh_palette_data();  // first pass, or this is a copy
   glm::mat4** palette = palette_data_.data();
-  for (size_t s = 0; s < palette_data_.size(); ++s) palette[s] = pose_.palettes[s].data();
 #if defined(__SSE2__)
   const __m128 xyz = _mm_castsi128_ps(_mm_set_epi32(0, -1, -1, -1));
   const __m128 w_one = _mm_set_ps(1.0f, 0.0f, 0.0f, 0.0f);
 #endif
-  for (const WorldStep& step : steps_) {
+  // The static steps (build_steps) once after each build, with their palette entries.
+  const WorldStep* const steps_end = steps_.data() + steps_.size();
+  for (const WorldStep* at = steps_.data() + (static_pending_ ? 0 : static_steps_); at != steps_end; ++at) {
+    const WorldStep& step = *at;
     const int n = step.node;
     float* out = &world[n][0][0];
 #if defined(__SSE2__)
@@ -255,9 +267,11 @@ GLSKIN_INLINE void Evaluator::world_pass_body(bool palettes) {
     }
 #endif
   }
-  if (palettes)
-    for (const JointUse& use : unbound_joints_)
+  if (palettes && static_pending_) {
+    for (const JointUse& use : unbound_joints_)  // constant as well
       pose_.palettes[use.skin][use.joint] = affine_mul(kIdentity, inverse_bind_[use.inverse_bind]);
+    static_pending_ = false;
+  }
 }
 
 GLSKIN_INLINE void Evaluator::update_palettes_body() {
@@ -289,12 +303,22 @@ void Evaluator::WorldClones::update_palettes_baseline(Evaluator& e) {
   e.update_palettes_body();
 }
 
-void Evaluator::world_pass(bool palettes) {
+// Inlined into its two callers below: a call less per frame.
+GLSKIN_INLINE void Evaluator::world_pass(bool palettes) {
   if (hot::use_avx()) {
     WorldClones::world_pass_avx(*this, palettes);
   } else {
     WorldClones::world_pass_baseline(*this, palettes);
   }
+}
+
+const Pose& Evaluator::finish() {
+  world_pass(true);
+  return pose_;
+}
+
+void Evaluator::update_world() {
+  world_pass(false);
 }
 
 void Evaluator::update_palettes() {

@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
 #include <vector>
 
 namespace {
@@ -342,3 +343,93 @@ TEST(RestrictWorld, RenderNodesGetTheFullPassValuesOthersKeepTheirOld) {
 }
 
 }  // namespace
+
+// A matrix-node chain above the animated joint (as RiggedSimple: Z_UP, Armature, Bone): the world pass
+// computes those nodes once per selected clip and keeps them; a clip that drives one of them, a restriction
+// or update_world() before finish() must still give every node's and palette entry's right value.
+TEST(MatrixNodes, StaticChainsFollowClipChangesAndRestrictions) {
+  scene::Asset asset;
+  asset.nodes.resize(5);
+  const glm::mat4 m0 = columns({1, 0, 0}, {0, 0, -1}, {0, 1, 0}, {0, 0, 0});  // Z up: Rx(-90°)
+  const glm::mat4 m1 = columns({1, 0, 0}, {0, 1, 0}, {0, 0, 1}, {0, 1, 0});   // T(0,1,0)
+  const glm::mat4 m2 = columns({2, 0, 0}, {0, 2, 0}, {0, 0, 2}, {0, 0, 3});   // T(0,0,3) S(2)
+  for (int n = 0; n < 3; ++n) asset.nodes[n].has_matrix = true;
+  asset.nodes[0].matrix = m0;
+  asset.nodes[1].matrix = m1;
+  asset.nodes[2].matrix = m2;
+  asset.nodes[0].children = {1, 4};
+  asset.nodes[1].children = {2};
+  asset.nodes[2].children = {3};
+  asset.nodes[3].rest.translation = {0, 1, 0};
+  asset.nodes[4].mesh = 0;
+  asset.nodes[4].skin = 0;
+  asset.meshes.resize(1);
+  asset.meshes[0].primitives.resize(1);
+  scene::Skin skin;
+  skin.joints = {2, 3};
+  const glm::mat4 ib0 = columns({1, 0, 0}, {0, 1, 0}, {0, 0, 1}, {0, 0, -3});
+  const glm::mat4 ib1 = columns({1, 0, 0}, {0, 1, 0}, {0, 0, 1}, {0, -1, -3});
+  skin.inverse_bind_matrices = {ib0, ib1};
+  asset.skins.push_back(skin);
+  asset.scenes.push_back({"", {0}});
+  scene::Animation a0;  // the joint below the chain turns about Z
+  const glm::quat q = rot_z(90);
+  add_channel(a0, add_sampler(a0, {0, 2}, {0, 0, 0, 1, q.x, q.y, q.z, q.w}, 4), 3, TargetPath::Rotation);
+  scene::Animation a1;  // the chain's middle node moves (a TRS node while this clip plays)
+  add_channel(a1, add_sampler(a1, {0, 2}, {0, 0, 0, 0, 0, 8}, 3), 1, TargetPath::Translation);
+  asset.animations = {a0, a1};
+  ASSERT_EQ(scene::compute_hierarchy(asset), "");
+
+  const auto check = [&](const anim::Pose& pose, const glm::mat4& w1, const glm::mat4& local3, float t) {
+    SCOPED_TRACE(t);
+    expect_mat(pose.world[0], m0);
+    expect_mat(pose.world[1], m0 * w1);
+    expect_mat(pose.world[2], m0 * w1 * m2);
+    expect_mat(pose.world[3], m0 * w1 * m2 * local3);
+    expect_mat(pose.palettes[0][0], m0 * w1 * m2 * ib0);
+    expect_mat(pose.palettes[0][1], m0 * w1 * m2 * local3 * ib1);
+  };
+  const auto turned = [&](float t) {
+    return glm::translate(glm::mat4(1.0f), glm::vec3(0, 1, 0)) *
+           glm::mat4_cast(glm::slerp(glm::quat(1, 0, 0, 0), q, t / 2));
+  };
+  const glm::mat4 rest3 = glm::translate(glm::mat4(1.0f), glm::vec3(0, 1, 0));
+  anim::Evaluator ev(asset);
+  for (float t : {0.0f, 0.5f, 1.0f, 1.5f}) check(ev.evaluate(0, t), m1, turned(t), t);
+  for (float t : {0.0f, 1.0f})
+    check(ev.evaluate(1, t), glm::translate(glm::mat4(1.0f), glm::vec3(0, 0, 4 * t)), rest3, t);
+  check(ev.evaluate(0, 1.0f), m1, turned(1.0f), 1.0f);  // back: the chain's matrix again
+  check(ev.evaluate(-1, 0.0f), m1, rest3, 0.0f);
+
+  // World without palettes first, then the palettes (the chain's entries too).
+  anim::Evaluator halves(asset);
+  halves.sample_local(0, 1.0f);
+  halves.update_world();
+  check(halves.finish(), m1, turned(1.0f), 1.0f);
+
+  // Restricted to the joints after a clip change; and every value the same bits as a fresh evaluator's.
+  anim::Evaluator restricted(asset);
+  restricted.evaluate(1, 1.0f);
+  restricted.restrict_world(anim::render_nodes(asset));
+  check(restricted.evaluate(0, 0.5f), m1, turned(0.5f), 0.5f);
+  anim::Evaluator fresh(asset);
+  const anim::Pose& want = fresh.evaluate(0, 0.5f);
+  const anim::Pose& got = ev.evaluate(0, 0.5f);
+  for (int n = 0; n < 5; ++n)
+    EXPECT_EQ(std::memcmp(&got.world[n], &want.world[n], sizeof(glm::mat4)), 0) << n;
+  for (int j = 0; j < 2; ++j)
+    EXPECT_EQ(std::memcmp(&got.palettes[0][j], &want.palettes[0][j], sizeof(glm::mat4)), 0) << j;
+}
+
+// The world pass writes palettes through pointers it keeps: a copy of an evaluator must write its own.
+TEST(Evaluator, ACopyWritesItsOwnPalettes) {
+  const scene::Asset asset = two_joint_rig();
+  anim::Evaluator original(asset);
+  const glm::mat4 at_half = original.evaluate(0, 0.5f).palettes[0][1];
+  anim::Evaluator copy = original;
+  const glm::mat4 at_two = copy.evaluate(0, 2.0f).palettes[0][1];
+  EXPECT_NE(at_two, at_half);  // the knee turns between the two times
+  EXPECT_EQ(original.pose().palettes[0][1], at_half);
+  anim::Evaluator fresh(asset);
+  EXPECT_EQ(at_two, fresh.evaluate(0, 2.0f).palettes[0][1]);
+}
