@@ -3,8 +3,8 @@
 // one instruction), and the baseline x86-64 one. Both do the same IEEE operations in the same order (AVX
 // without FMA contracts nothing), so they give the same results; tests check that by forcing the baseline
 // (force_baseline below). A pass's body is written once, GLSKIN_INLINE, and inlined into two functions, one
-// GLSKIN_AVX and one plain; the caller picks one by use_avx(): one load and a branch, as cheap as the ifunc
-// of GCC's target_clones, which could not be told to pick the baseline.
+// GLSKIN_AVX and one plain; the caller picks one by use_avx(): one load and a branch, a few instructions a
+// call more than the ifunc of GCC's target_clones (used before), which no test could make pick the baseline.
 #pragma once
 
 #include <atomic>
