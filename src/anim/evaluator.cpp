@@ -119,6 +119,7 @@ Evaluator::Evaluator(const scene::Asset& asset) : asset_(asset) {
   local_soa_.assign(static_cast<size_t>((node_count + 3) / 4) * 36, 0.0f);
   trs_nodes_.reserve(static_cast<size_t>(node_count) + 3);  // build_steps() then allocates nothing
   steps_.reserve(static_cast<size_t>(node_count));
+  static_world_.assign(static_cast<size_t>(node_count), 0);
   palette_data_.resize(asset.skins.size());
 
   skin_begin_.push_back(0);
@@ -292,7 +293,7 @@ const Pose& Evaluator::evaluate(int animation, float time) {
   return finish();
 }
 
-GLSKIN_HOT void Evaluator::sample_local(int animation, float time) {
+GLSKIN_INLINE void Evaluator::sample_local_body(int animation, float time) {
   if (animation < 0 || animation >= static_cast<int>(asset_.animations.size())) animation = -1;
   if (animation != current_) select(animation);
 
@@ -480,6 +481,22 @@ GLSKIN_HOT void Evaluator::sample_local(int animation, float time) {
         std::copy(scratch, scratch + c.width, pose_.morph_weights[c.node].begin());
         break;
     }
+  }
+}
+
+// The two builds of sample_local_body (hot.hpp).
+struct Evaluator::SampleClones {
+  GLSKIN_AVX static void avx(Evaluator& e, int animation, float time) {
+    e.sample_local_body(animation, time);
+  }
+  static void baseline(Evaluator& e, int animation, float time) { e.sample_local_body(animation, time); }
+};
+
+void Evaluator::sample_local(int animation, float time) {
+  if (hot::use_avx()) {
+    SampleClones::avx(*this, animation, time);
+  } else {
+    SampleClones::baseline(*this, animation, time);
   }
 }
 

@@ -67,10 +67,28 @@ void Evaluator::restrict_world(const std::vector<int>& nodes) {
   build_steps();
 }
 
+// Out of line: the world pass calls it once (its copy loop would otherwise cost that pass's every call a
+// realigned stack frame and alias checks, measured: ~20 instructions a call).
+[[gnu::noinline]] void Evaluator::refresh_palette_data() {
+  for (size_t s = 0; s < palette_data_.size(); ++s) palette_data_[s] = pose_.palettes[s].data();
+  palette_owner_ = this;
+}
+
 void Evaluator::build_steps() {
   steps_.clear();
   trs_nodes_.clear();
+  // Static nodes first: a matrix node no channel of the clip drives, under static nodes only, has a world
+  // matrix (and palette entries) that no frame changes. Their parents are static too, and every other
+  // node's parent comes before it either way, so the order stays parents-first.
   for (int n : world_order_) {
+    const int p = parent_[n];
+    static_world_[n] = use_matrix_[n] && (p < 0 || static_world_[p]) ? 1 : 0;
+    if (static_world_[n]) steps_.push_back({n, p, -1, joint_uses_begin_[n], joint_uses_begin_[n + 1]});
+  }
+  static_steps_ = static_cast<int>(steps_.size());
+  static_pending_ = true;
+  for (int n : world_order_) {
+    if (static_world_[n]) continue;
     WorldStep step{n, parent_[n], -1, joint_uses_begin_[n], joint_uses_begin_[n + 1]};
     if (!use_matrix_[n]) {
       const int at = static_cast<int>(trs_nodes_.size());
@@ -88,16 +106,7 @@ const Pose& Evaluator::finish_from(const std::vector<scene::Transform>& local) {
   return finish();
 }
 
-const Pose& Evaluator::finish() {
-  world_pass(true);
-  return pose_;
-}
-
-void Evaluator::update_world() {
-  world_pass(false);
-}
-
-GLSKIN_HOT void Evaluator::local_matrices() {
+GLSKIN_INLINE void Evaluator::local_matrices_body() {
   static_assert(sizeof(scene::Transform) == 10 * sizeof(float));
   static_assert(offsetof(scene::Transform, rotation) == 3 * sizeof(float) &&
                 offsetof(scene::Transform, scale) == 7 * sizeof(float));
@@ -148,21 +157,41 @@ GLSKIN_HOT void Evaluator::local_matrices() {
 #endif
 }
 
-GLSKIN_HOT void Evaluator::world_pass(bool palettes) {
+// The two builds of the passes (hot.hpp).
+struct Evaluator::WorldClones {
+  [[gnu::noinline]] GLSKIN_AVX static void local_matrices_avx(Evaluator& e) { e.local_matrices_body(); }
+  [[gnu::noinline]] static void local_matrices_baseline(Evaluator& e) { e.local_matrices_body(); }
+  GLSKIN_AVX static void world_pass_avx(Evaluator& e, bool palettes);
+  static void world_pass_baseline(Evaluator& e, bool palettes);
+  GLSKIN_AVX static void update_palettes_avx(Evaluator& e);
+  static void update_palettes_baseline(Evaluator& e);
+};
+
+template <bool kAvx>
+GLSKIN_INLINE void Evaluator::world_pass_body(bool palettes) {
   static const glm::mat4 kIdentity(1.0f);
-  local_matrices();
+  // A call, not inlined (noinline above): inlined, the world pass below spills more (measured by callgrind:
+  // 37 instructions a frame more on CesiumMan).
+  if constexpr (kAvx) {
+    WorldClones::local_matrices_avx(*this);
+  } else {
+    WorldClones::local_matrices_baseline(*this);
+  }
   glm::mat4* world = pose_.world.data();
   const scene::Transform* local = pose_.local.data();
   const float* soa = local_soa_.data();
   const JointUse* uses = joint_uses_.data();
   const glm::mat4* inverse_bind = inverse_bind_.data();
+  if (palette_owner_ != this) refresh_palette_data();  // first pass, or this is a copy
   glm::mat4** palette = palette_data_.data();
-  for (size_t s = 0; s < palette_data_.size(); ++s) palette[s] = pose_.palettes[s].data();
 #if defined(__SSE2__)
   const __m128 xyz = _mm_castsi128_ps(_mm_set_epi32(0, -1, -1, -1));
   const __m128 w_one = _mm_set_ps(1.0f, 0.0f, 0.0f, 0.0f);
 #endif
-  for (const WorldStep& step : steps_) {
+  // The static steps (build_steps) once after each build, with their palette entries.
+  const WorldStep* const steps_end = steps_.data() + steps_.size();
+  for (const WorldStep* at = steps_.data() + (static_pending_ ? 0 : static_steps_); at != steps_end; ++at) {
+    const WorldStep& step = *at;
     const int n = step.node;
     float* out = &world[n][0][0];
 #if defined(__SSE2__)
@@ -238,12 +267,14 @@ GLSKIN_HOT void Evaluator::world_pass(bool palettes) {
     }
 #endif
   }
-  if (palettes)
-    for (const JointUse& use : unbound_joints_)
+  if (palettes && static_pending_) {
+    for (const JointUse& use : unbound_joints_)  // constant as well
       pose_.palettes[use.skin][use.joint] = affine_mul(kIdentity, inverse_bind_[use.inverse_bind]);
+    static_pending_ = false;
+  }
 }
 
-GLSKIN_HOT void Evaluator::update_palettes() {
+GLSKIN_INLINE void Evaluator::update_palettes_body() {
   static const glm::mat4 kIdentity(1.0f);
   const glm::mat4* world = pose_.world.data();
   for (size_t s = 0; s < skin_joints_.size(); ++s) {
@@ -253,6 +284,48 @@ GLSKIN_HOT void Evaluator::update_palettes() {
     const size_t count = skin_joints_[s].size();
     for (size_t j = 0; j < count; ++j)
       palette[j] = affine_mul(joints[j] >= 0 ? world[joints[j]] : kIdentity, inverse_bind[j]);
+  }
+}
+
+void Evaluator::WorldClones::world_pass_avx(Evaluator& e, bool palettes) {
+  e.world_pass_body<true>(palettes);
+}
+
+void Evaluator::WorldClones::world_pass_baseline(Evaluator& e, bool palettes) {
+  e.world_pass_body<false>(palettes);
+}
+
+void Evaluator::WorldClones::update_palettes_avx(Evaluator& e) {
+  e.update_palettes_body();
+}
+
+void Evaluator::WorldClones::update_palettes_baseline(Evaluator& e) {
+  e.update_palettes_body();
+}
+
+// Inlined into its two callers below: a call less per frame.
+GLSKIN_INLINE void Evaluator::world_pass(bool palettes) {
+  if (hot::use_avx()) {
+    WorldClones::world_pass_avx(*this, palettes);
+  } else {
+    WorldClones::world_pass_baseline(*this, palettes);
+  }
+}
+
+const Pose& Evaluator::finish() {
+  world_pass(true);
+  return pose_;
+}
+
+void Evaluator::update_world() {
+  world_pass(false);
+}
+
+void Evaluator::update_palettes() {
+  if (hot::use_avx()) {
+    WorldClones::update_palettes_avx(*this);
+  } else {
+    WorldClones::update_palettes_baseline(*this);
   }
 }
 
