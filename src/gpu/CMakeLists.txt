@@ -7,6 +7,7 @@ set(glskin_shaders
   mesh.frag kMeshFrag
   ibl.glsl kIblGlsl
   id.frag kIdFrag
+  shadow.frag kShadowFrag
   lines.vert kLinesVert
   lines.frag kLinesFrag
   ground.vert kGroundVert
@@ -37,6 +38,7 @@ add_library(glskin_gpu STATIC
   framebuffer.cpp
   depth_readback.cpp
   id_pass.cpp
+  shadow_pass.cpp
   readback_ring.cpp
   program_cache.cpp
   disk_cache.cpp

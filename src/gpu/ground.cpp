@@ -84,14 +84,12 @@ Camera shadow_camera(const glm::vec3& light_direction, const GroundOptions& grou
   return c;
 }
 
-Ground::Ground(const GlApi& gl) : gl_(gl) {}
+Ground::Ground(const GlApi& gl) : gl_(gl), shadow_pass_(gl) {}
 
 Ground::~Ground() {
   if (program_ != 0) gl_.DeleteProgram(program_);
   if (quad_ != 0) gl_.DeleteBuffers(1, &quad_);
   if (vao_ != 0) gl_.DeleteVertexArrays(1, &vao_);
-  if (shadow_fbo_ != 0) gl_.DeleteFramebuffers(1, &shadow_fbo_);
-  if (shadow_depth_ != 0) gl_.DeleteTextures(1, &shadow_depth_);
 }
 
 std::string Ground::build() {
@@ -129,52 +127,14 @@ std::string Ground::render_shadow_map(Renderer& renderer, const scene::Asset& as
                                       const GroundOptions& ground) {
   shadow_valid_ = false;
   if (!ground.shadow) return {};
-  const float aspect = static_cast<float>(options.width) / std::max(options.height, 1);
+  // The map is square (ShadowPass::kSize), whatever the image's aspect.
   const Camera light = shadow_camera(
-      main_light_direction(asset, renderer.gpu_asset().scene_nodes(scene), pose, options), ground, aspect);
-  // Only depth matters: the cheapest shading (a debug view) and no culling, so thin or open meshes
-  // cast from either side.
-  RenderOptions& pass = pass_;
-  pass = options;  // copy-assigned into the member: the light list's storage is reused, no allocation
-  pass.shading.debug_view = DebugView::Alpha;
-  pass.cull_back_faces = false;
-  pass.transparent_background = false;
-  if (std::string e = renderer.draw(asset, scene, pose, light, pass); !e.empty()) return e;
-  const Framebuffer& fb = renderer.framebuffer();
-  const int w = fb.width(), h = fb.height();
-  if (shadow_fbo_ == 0) gl_.GenFramebuffers(1, &shadow_fbo_);
-  if (w != shadow_width_ || h != shadow_height_) {
-    if (shadow_depth_ != 0) gl_.DeleteTextures(1, &shadow_depth_);
-    gl_.GenTextures(1, &shadow_depth_);
-    gl_.BindTexture(GL_TEXTURE_2D, shadow_depth_);
-    // The same format as the multisampled depth buffer: a blit between them needs matching formats.
-    gl_.TexImage2D(GL_TEXTURE_2D, 0, GL_DEPTH_COMPONENT24, w, h, 0, GL_DEPTH_COMPONENT, GL_FLOAT, nullptr);
-    // Sampled as a sampler2DShadow: the comparison per texel, then bilinear weights (hardware PCF).
-    gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
-    gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-    gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_COMPARE_MODE, GL_COMPARE_REF_TO_TEXTURE);
-    gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_COMPARE_FUNC, GL_LEQUAL);
-    gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
-    gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
-    gl_.BindTexture(GL_TEXTURE_2D, 0);
-    gl_.BindFramebuffer(GL_FRAMEBUFFER, shadow_fbo_);
-    gl_.FramebufferTexture2D(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_TEXTURE_2D, shadow_depth_, 0);
-    gl_.DrawBuffer(GL_NONE);
-    gl_.ReadBuffer(GL_NONE);
-    const GLenum status = gl_.CheckFramebufferStatus(GL_FRAMEBUFFER);
-    if (status != GL_FRAMEBUFFER_COMPLETE) {
-      gl_.BindFramebuffer(GL_FRAMEBUFFER, 0);
-      return "shadow map framebuffer incomplete (" + std::to_string(status) + ")";
-    }
-    shadow_width_ = w;
-    shadow_height_ = h;
-  }
-  // One sample per pixel of the multisampled depth (as DepthReadback resolves it).
-  gl_.BindFramebuffer(GL_READ_FRAMEBUFFER, fb.msaa_fbo());
-  gl_.BindFramebuffer(GL_DRAW_FRAMEBUFFER, shadow_fbo_);
-  gl_.BlitFramebuffer(0, 0, w, h, 0, 0, w, h, GL_DEPTH_BUFFER_BIT, GL_NEAREST);
-  gl_.BindFramebuffer(GL_FRAMEBUFFER, 0);
-  light_view_projection_ = light.projection(aspect) * light.view();
+      main_light_direction(asset, renderer.gpu_asset().scene_nodes(scene), pose, options), ground, 1.0f);
+  const glm::mat4 light_view_projection = light.projection(1.0f) * light.view();
+  if (std::string e = shadow_pass_.draw(renderer, asset, scene, pose, light_view_projection, options);
+      !e.empty())
+    return e;
+  light_view_projection_ = light_view_projection;
   shadow_valid_ = true;
   return {};
 }
@@ -195,13 +155,13 @@ std::string Ground::draw(const glm::mat4& view_projection, const GroundOptions& 
   gl_.Uniform1i(loc_.shadow, shadow ? 1 : 0);
   gl_.UniformMatrix4fv(loc_.light_view_projection, 1, GL_FALSE, glm::value_ptr(light_view_projection_));
   gl_.Uniform1i(loc_.shadow_map, 0);
-  const glm::vec2 texel(1.0f / std::max(shadow_width_, 1), 1.0f / std::max(shadow_height_, 1));
+  const glm::vec2 texel(1.0f / ShadowPass::kSize);
   gl_.Uniform2fv(loc_.shadow_texel, 1, glm::value_ptr(texel));
   // 2 % of the model's radius, in the light's depth units (orthographic: linear in distance).
   const float range = 4.0f * ground.radius + 3.0f * extent - 0.01f * ground.radius;
   gl_.Uniform1f(loc_.shadow_bias, 0.02f * ground.radius / range);
   gl_.ActiveTexture(GL_TEXTURE0);
-  gl_.BindTexture(GL_TEXTURE_2D, shadow ? shadow_depth_ : 0);
+  gl_.BindTexture(GL_TEXTURE_2D, shadow ? shadow_pass_.depth_texture() : 0);
   gl_.Enable(GL_DEPTH_TEST);
   gl_.DepthFunc(GL_LEQUAL);
   gl_.DepthMask(GL_FALSE);

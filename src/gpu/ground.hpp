@@ -1,14 +1,15 @@
 // A ground under the model, for the viewer and headless renders: grid lines in the plane of the model's
 // lowest point and the shadow of the main directional light on it, so foot sliding and jumps read at a
-// glance. The shadow is a shadow map: the model drawn from the light (the Renderer itself, so the same
-// skinned vertex shader, morphs and visibility) with an orthographic camera around the model's bounds,
-// whose depth only the ground samples (the model does not shadow itself).
+// glance. The shadow is a shadow map: the model's depth drawn from the light (gpu/shadow_pass.hpp: the
+// Renderer's skinned vertex shader, morphs and visibility, no shading) with an orthographic camera around
+// the model's bounds, which only the ground samples (the model does not shadow itself).
 #pragma once
 
 #include "anim/pose.hpp"
 #include "gpu/camera.hpp"
 #include "gpu/gl_api.hpp"
 #include "gpu/renderer.hpp"
+#include "gpu/shadow_pass.hpp"
 #include "scene/asset.hpp"
 
 #include <glm/glm.hpp>
@@ -54,9 +55,9 @@ class Ground {
   Ground(const Ground&) = delete;
   Ground& operator=(const Ground&) = delete;
 
-  // The shadow pass: draws the model from the main light with `renderer` (into its framebuffer, at
-  // options' size, so no reallocation) and keeps the depth. Call before the frame's own draw, which
-  // overwrites the framebuffer. Does nothing unless ground.shadow. Returns "" or the reason.
+  // The shadow pass: draws the model's depth from the main light into a square map of its own
+  // (gpu/shadow_pass.hpp), with the renderer's uploaded meshes and palettes. Call before the frame's
+  // own draw (it leaves framebuffer 0 bound). Does nothing unless ground.shadow. Returns "" or the reason.
   std::string render_shadow_map(Renderer& renderer, const scene::Asset& asset, int scene,
                                 const anim::Pose& pose, const RenderOptions& options,
                                 const GroundOptions& ground);
@@ -75,11 +76,9 @@ class Ground {
 
   const GlApi& gl_;
   GLuint program_ = 0, vao_ = 0, quad_ = 0;
-  GLuint shadow_fbo_ = 0, shadow_depth_ = 0;
-  int shadow_width_ = 0, shadow_height_ = 0;
+  ShadowPass shadow_pass_;
   bool shadow_valid_ = false;
   glm::mat4 light_view_projection_{1.0f};
-  RenderOptions pass_;  // the shadow pass's options, kept so that a frame allocates nothing
   struct Locations {
     GLint view_projection = -1, center = -1, height = -1, extent = -1, spacing = -1, grid = -1, shadow = -1,
           light_view_projection = -1, shadow_map = -1, shadow_texel = -1, shadow_bias = -1;

@@ -63,6 +63,10 @@ class Renderer {
   // Writes `pose`'s skin palettes into their buffers, which draw() otherwise does first: a frame loop
   // that times the upload apart calls this, then draw() with the same, unchanged pose, which skips it.
   void upload_skins(const anim::Pose& pose);
+  // upload_skins unless the palettes already hold `pose` (a pass before draw(), e.g. the ground's shadow).
+  void ensure_skins(const anim::Pose& pose) {
+    if (skins_uploaded_ != &pose) upload_skins(pose);
+  }
 
   // A crowd (src/app/crowd.hpp): every instance's palettes in one array, instance-major,
   // `joints_per_instance` matrices per instance, skin s of an instance starting at skin_begin[s].
