@@ -53,7 +53,8 @@ uniform vec2 u_light_cone[kMaxLights];
 uniform vec3 u_ambient;  // constant irradiance (as three.js's AmbientLight), scaled by occlusion
 
 uniform float u_exposure;  // 2^EV
-uniform int u_tone_mapping;  // 0 none, 1 Khronos PBR Neutral, 2 ACES (Hill's fit, as three.js)
+// Tone mapping: none, or the variant's TONE_MAPPING_PBR_NEUTRAL (Khronos PBR Neutral) or TONE_MAPPING_ACES
+// (Hill's fit, as three.js).
 // 0 shaded; 1 base colour, 2 geometry normal, 3 mapped normal, 4 tangent, 5 metallic, 6 roughness,
 // 7 occlusion, 8 emissive, 9 uv0, 10 alpha.
 uniform int u_debug_view;
@@ -257,7 +258,10 @@ void main() {
   }
   if (!u_unlit) color += emissive;
   color *= u_exposure;
-  if (u_tone_mapping == 1) color = pbr_neutral(color);
-  else if (u_tone_mapping == 2) color = aces_filmic(color);
+#if defined(TONE_MAPPING_PBR_NEUTRAL)
+  color = pbr_neutral(color);
+#elif defined(TONE_MAPPING_ACES)
+  color = aces_filmic(color);
+#endif
   frag_color = vec4(srgb_encode(color), alpha);
 }

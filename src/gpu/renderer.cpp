@@ -13,7 +13,8 @@ namespace {
 
 // Fragment shader variant bits (variant_source).
 constexpr uint32_t kVariantMetallicRoughness = 1, kVariantNormal = 2, kVariantOcclusion = 4,
-                   kVariantEmissive = 8, kVariantDebug = 16, kVariantIbl = 32;
+                   kVariantEmissive = 8, kVariantDebug = 16, kVariantIbl = 32, kVariantPbrNeutral = 64,
+                   kVariantAces = 128;
 constexpr GLint kBaseColorUnit = 0;
 constexpr GLint kPaletteUnit = 1;
 constexpr GLint kMorphUnit = 2;
@@ -82,6 +83,8 @@ std::string variant_source(uint32_t key) {
   if (key & kVariantOcclusion) defines += "#define HAS_OCCLUSION_TEXTURE\n";
   if (key & kVariantEmissive) defines += "#define HAS_EMISSIVE_TEXTURE\n";
   if (key & kVariantDebug) defines += "#define DEBUG_VIEW\n";
+  if (key & kVariantPbrNeutral) defines += "#define TONE_MAPPING_PBR_NEUTRAL\n";
+  if (key & kVariantAces) defines += "#define TONE_MAPPING_ACES\n";
   if (key & kVariantIbl) defines += std::string("#define HAS_IBL\n") + shaders::kIblGlsl;
   return source.insert(line_end, defines);
 }
@@ -95,6 +98,10 @@ uint32_t Renderer::variant_key(const scene::Material& m, bool debug) const {
   if (gpu_asset_.texture(m.occlusion.texture, false) != 0) key |= kVariantOcclusion;
   if (gpu_asset_.texture(m.emissive.texture, true) != 0) key |= kVariantEmissive;
   if (frame_.ibl && !debug) key |= kVariantIbl;
+  // The tone mapper is compiled in rather than chosen by a uniform: llvmpipe runs both sides of a branch
+  // under masks, so every fragment paid for PBR Neutral and ACES whichever was asked for.
+  if (!debug && frame_.tone_mapping == static_cast<GLint>(ToneMapping::PbrNeutral)) key |= kVariantPbrNeutral;
+  if (!debug && frame_.tone_mapping == static_cast<GLint>(ToneMapping::Aces)) key |= kVariantAces;
   return key;
 }
 
@@ -142,7 +149,6 @@ std::string Renderer::build_variant(uint32_t key, Program& out) {
   loc_.light_cone = uniform("u_light_cone");
   loc_.ambient = uniform("u_ambient");
   loc_.exposure = uniform("u_exposure");
-  loc_.tone_mapping = uniform("u_tone_mapping");
   loc_.debug_view = uniform("u_debug_view");
   loc_.ibl_max_lod = uniform("u_ibl_max_lod");
   loc_.alpha_mode = gl_.GetUniformLocation(program_, "u_alpha_mode");
@@ -402,7 +408,6 @@ void Renderer::upload_frame_uniforms() {
   gl_.Uniform1i(loc_->instance_stride, 0);
   gl_.Uniform3fv(loc_->ambient, 1, glm::value_ptr(frame_.ambient));
   gl_.Uniform1f(loc_->exposure, frame_.exposure);
-  gl_.Uniform1i(loc_->tone_mapping, frame_.tone_mapping);
   gl_.Uniform1i(loc_->debug_view, frame_.debug_view);
   if (frame_.ibl) upload_ibl_uniforms();
   const int count = frame_.light_count;

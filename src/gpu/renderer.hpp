@@ -131,11 +131,12 @@ class Renderer {
     SlotLocations slots[5];
     GLint camera_position = -1, light_count = -1, directional_count = -1, point_end = -1, light_color = -1,
           light_position = -1, light_direction = -1, light_range = -1, light_cone = -1, ambient = -1;
-    GLint exposure = -1, tone_mapping = -1, debug_view = -1;
+    GLint exposure = -1, debug_view = -1;
     GLint ibl_max_lod = -1;
     GLint morph_targets = -1, morph_vertex_count = -1, morph_weights = -1, morph_index = -1, morph = -1;
   };
-  // Fragment shader variants (#defines in shaders/mesh.frag): one per set of texture slots in use.
+  // Fragment shader variants (#defines in shaders/mesh.frag): one per set of texture slots in use, with or
+  // without the environment, per tone mapper.
   struct Program {
     GLuint id = 0;
     Locations loc;
