@@ -71,9 +71,15 @@ vec3 srgb_encode(vec3 linear) {
   return mix(high, low, lessThanEqual(c, vec3(0.0031308)));
 }
 
+// UV0_ONLY (the renderer's variant for materials whose every slot reads TEXCOORD_0 without a transform):
+// the identity matrix would give back the same floats, so it is skipped and TEXCOORD_1 not interpolated.
 vec2 slot_uv(Slot slot) {
+#ifdef UV0_ONLY
+  return v_texcoord0;
+#else
   vec2 uv = slot.texcoord == 1 ? v_texcoord1 : v_texcoord0;
   return (slot.transform * vec3(uv, 1.0)).xy;
+#endif
 }
 
 // Khronos PBR Neutral tone mapper (Khronos PBR Neutral specification, 2024), exactly as written there.

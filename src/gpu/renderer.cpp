@@ -14,7 +14,7 @@ namespace {
 // Fragment shader variant bits (variant_source).
 constexpr uint32_t kVariantMetallicRoughness = 1, kVariantNormal = 2, kVariantOcclusion = 4,
                    kVariantEmissive = 8, kVariantDebug = 16, kVariantIbl = 32, kVariantPbrNeutral = 64,
-                   kVariantAces = 128;
+                   kVariantAces = 128, kVariantUv0Only = 256;
 constexpr GLint kBaseColorUnit = 0;
 constexpr GLint kPaletteUnit = 1;
 constexpr GLint kMorphUnit = 2;
@@ -83,16 +83,30 @@ std::string variant_source(uint32_t key) {
   if (key & kVariantOcclusion) defines += "#define HAS_OCCLUSION_TEXTURE\n";
   if (key & kVariantEmissive) defines += "#define HAS_EMISSIVE_TEXTURE\n";
   if (key & kVariantDebug) defines += "#define DEBUG_VIEW\n";
+  if (key & kVariantUv0Only) defines += "#define UV0_ONLY\n";
   if (key & kVariantPbrNeutral) defines += "#define TONE_MAPPING_PBR_NEUTRAL\n";
   if (key & kVariantAces) defines += "#define TONE_MAPPING_ACES\n";
   if (key & kVariantIbl) defines += std::string("#define HAS_IBL\n") + shaders::kIblGlsl;
   return source.insert(line_end, defines);
 }
 
+// A slot that reads TEXCOORD_0 untransformed: its uv is the interpolated TEXCOORD_0 as it is (the identity
+// matrix would give back the same floats, so skipping it changes no pixel).
+bool reads_uv0_as_is(const scene::TextureRef& ref) {
+  const scene::TextureTransform& t = ref.transform;
+  const int texcoord = t.texcoord >= 0 ? t.texcoord : ref.texcoord;
+  return texcoord == 0 && t.offset == glm::vec2(0.0f) && t.rotation == 0.0f && t.scale == glm::vec2(1.0f);
+}
+
 }  // namespace
 
 uint32_t Renderer::variant_key(const scene::Material& m, bool debug) const {
   uint32_t key = debug ? kVariantDebug : 0u;
+  // Most materials: every slot on TEXCOORD_0 without KHR_texture_transform, so the variant neither
+  // interpolates TEXCOORD_1 nor multiplies by a slot's matrix per fragment.
+  if (reads_uv0_as_is(m.base_color) && reads_uv0_as_is(m.metallic_roughness) && reads_uv0_as_is(m.normal) &&
+      reads_uv0_as_is(m.occlusion) && reads_uv0_as_is(m.emissive))
+    key |= kVariantUv0Only;
   if (gpu_asset_.texture(m.metallic_roughness.texture, false) != 0) key |= kVariantMetallicRoughness;
   if (gpu_asset_.texture(m.normal.texture, false) != 0) key |= kVariantNormal;
   if (gpu_asset_.texture(m.occlusion.texture, false) != 0) key |= kVariantOcclusion;
