@@ -53,7 +53,8 @@ uniform vec2 u_light_cone[kMaxLights];
 uniform vec3 u_ambient;  // constant irradiance (as three.js's AmbientLight), scaled by occlusion
 
 uniform float u_exposure;  // 2^EV
-uniform int u_tone_mapping;  // 0 none, 1 Khronos PBR Neutral, 2 ACES (Hill's fit, as three.js)
+// Tone mapping: none, or the variant's TONE_MAPPING_PBR_NEUTRAL (Khronos PBR Neutral) or TONE_MAPPING_ACES
+// (Hill's fit, as three.js).
 // 0 shaded; 1 base colour, 2 geometry normal, 3 mapped normal, 4 tangent, 5 metallic, 6 roughness,
 // 7 occlusion, 8 emissive, 9 uv0, 10 alpha.
 uniform int u_debug_view;
@@ -70,9 +71,15 @@ vec3 srgb_encode(vec3 linear) {
   return mix(high, low, lessThanEqual(c, vec3(0.0031308)));
 }
 
+// UV0_ONLY (the renderer's variant for materials whose every slot reads TEXCOORD_0 without a transform):
+// the identity matrix would give back the same floats, so it is skipped and TEXCOORD_1 not interpolated.
 vec2 slot_uv(Slot slot) {
+#ifdef UV0_ONLY
+  return v_texcoord0;
+#else
   vec2 uv = slot.texcoord == 1 ? v_texcoord1 : v_texcoord0;
   return (slot.transform * vec3(uv, 1.0)).xy;
+#endif
 }
 
 // Khronos PBR Neutral tone mapper (Khronos PBR Neutral specification, 2024), exactly as written there.
@@ -257,7 +264,10 @@ void main() {
   }
   if (!u_unlit) color += emissive;
   color *= u_exposure;
-  if (u_tone_mapping == 1) color = pbr_neutral(color);
-  else if (u_tone_mapping == 2) color = aces_filmic(color);
+#if defined(TONE_MAPPING_PBR_NEUTRAL)
+  color = pbr_neutral(color);
+#elif defined(TONE_MAPPING_ACES)
+  color = aces_filmic(color);
+#endif
   frag_color = vec4(srgb_encode(color), alpha);
 }

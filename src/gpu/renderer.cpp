@@ -13,7 +13,8 @@ namespace {
 
 // Fragment shader variant bits (variant_source).
 constexpr uint32_t kVariantMetallicRoughness = 1, kVariantNormal = 2, kVariantOcclusion = 4,
-                   kVariantEmissive = 8, kVariantDebug = 16, kVariantIbl = 32;
+                   kVariantEmissive = 8, kVariantDebug = 16, kVariantIbl = 32, kVariantPbrNeutral = 64,
+                   kVariantAces = 128, kVariantUv0Only = 256;
 constexpr GLint kBaseColorUnit = 0;
 constexpr GLint kPaletteUnit = 1;
 constexpr GLint kMorphUnit = 2;
@@ -82,19 +83,39 @@ std::string variant_source(uint32_t key) {
   if (key & kVariantOcclusion) defines += "#define HAS_OCCLUSION_TEXTURE\n";
   if (key & kVariantEmissive) defines += "#define HAS_EMISSIVE_TEXTURE\n";
   if (key & kVariantDebug) defines += "#define DEBUG_VIEW\n";
+  if (key & kVariantUv0Only) defines += "#define UV0_ONLY\n";
+  if (key & kVariantPbrNeutral) defines += "#define TONE_MAPPING_PBR_NEUTRAL\n";
+  if (key & kVariantAces) defines += "#define TONE_MAPPING_ACES\n";
   if (key & kVariantIbl) defines += std::string("#define HAS_IBL\n") + shaders::kIblGlsl;
   return source.insert(line_end, defines);
+}
+
+// A slot that reads TEXCOORD_0 untransformed: its uv is the interpolated TEXCOORD_0 as it is (the identity
+// matrix would give back the same floats, so skipping it changes no pixel).
+bool reads_uv0_as_is(const scene::TextureRef& ref) {
+  const scene::TextureTransform& t = ref.transform;
+  const int texcoord = t.texcoord >= 0 ? t.texcoord : ref.texcoord;
+  return texcoord == 0 && t.offset == glm::vec2(0.0f) && t.rotation == 0.0f && t.scale == glm::vec2(1.0f);
 }
 
 }  // namespace
 
 uint32_t Renderer::variant_key(const scene::Material& m, bool debug) const {
   uint32_t key = debug ? kVariantDebug : 0u;
+  // Most materials: every slot on TEXCOORD_0 without KHR_texture_transform, so the variant neither
+  // interpolates TEXCOORD_1 nor multiplies by a slot's matrix per fragment.
+  if (reads_uv0_as_is(m.base_color) && reads_uv0_as_is(m.metallic_roughness) && reads_uv0_as_is(m.normal) &&
+      reads_uv0_as_is(m.occlusion) && reads_uv0_as_is(m.emissive))
+    key |= kVariantUv0Only;
   if (gpu_asset_.texture(m.metallic_roughness.texture, false) != 0) key |= kVariantMetallicRoughness;
   if (gpu_asset_.texture(m.normal.texture, false) != 0) key |= kVariantNormal;
   if (gpu_asset_.texture(m.occlusion.texture, false) != 0) key |= kVariantOcclusion;
   if (gpu_asset_.texture(m.emissive.texture, true) != 0) key |= kVariantEmissive;
   if (frame_.ibl && !debug) key |= kVariantIbl;
+  // The tone mapper is compiled in rather than chosen by a uniform: llvmpipe runs both sides of a branch
+  // under masks, so every fragment paid for PBR Neutral and ACES whichever was asked for.
+  if (!debug && frame_.tone_mapping == static_cast<GLint>(ToneMapping::PbrNeutral)) key |= kVariantPbrNeutral;
+  if (!debug && frame_.tone_mapping == static_cast<GLint>(ToneMapping::Aces)) key |= kVariantAces;
   return key;
 }
 
@@ -142,7 +163,6 @@ std::string Renderer::build_variant(uint32_t key, Program& out) {
   loc_.light_cone = uniform("u_light_cone");
   loc_.ambient = uniform("u_ambient");
   loc_.exposure = uniform("u_exposure");
-  loc_.tone_mapping = uniform("u_tone_mapping");
   loc_.debug_view = uniform("u_debug_view");
   loc_.ibl_max_lod = uniform("u_ibl_max_lod");
   loc_.alpha_mode = gl_.GetUniformLocation(program_, "u_alpha_mode");
@@ -402,7 +422,6 @@ void Renderer::upload_frame_uniforms() {
   gl_.Uniform1i(loc_->instance_stride, 0);
   gl_.Uniform3fv(loc_->ambient, 1, glm::value_ptr(frame_.ambient));
   gl_.Uniform1f(loc_->exposure, frame_.exposure);
-  gl_.Uniform1i(loc_->tone_mapping, frame_.tone_mapping);
   gl_.Uniform1i(loc_->debug_view, frame_.debug_view);
   if (frame_.ibl) upload_ibl_uniforms();
   const int count = frame_.light_count;
