@@ -225,7 +225,8 @@ std::string render_frames(HeadlessSession& session, const scene::Asset& asset, R
       if (depth_reader)
         if (std::string e = depth_reader->read(renderer.framebuffer(), camera, depth); !e.empty()) return e;
       if (id_pass && pose)
-        if (std::string e = id_pass->draw(renderer, asset, plan.scene, *pose, camera, plan.render, ids); !e.empty())
+        if (std::string e = id_pass->draw(renderer, asset, plan.scene, *pose, camera, plan.render, ids);
+            !e.empty())
           return e;
       // The pose is the pose source's own, still current: handed over without a copy.
       if (std::string e = deliver(index, time, pose, camera); !e.empty()) return e;

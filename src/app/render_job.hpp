@@ -55,7 +55,7 @@ struct RenderJob {
   // Read back through a ring of pixel buffers and write PNGs on a worker thread (render_frames.hpp); false
   // (--no-pipeline): each frame drawn, read and written in turn on one thread. The same files either way.
   bool pipeline = true;
-  bool ground = false;   // --ground on: grid and shadow under the model (gpu::Ground)
+  bool ground = false;  // --ground on: grid and shadow under the model (gpu::Ground)
 
   // Every option as given: PoseSource reads the blend and IK ones from it.
   ParsedArgs options;

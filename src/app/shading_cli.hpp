@@ -1,6 +1,6 @@
 // The shading options of `render` (--light, --ambient, --file-lights, --environment, --exposure,
-// --tone-mapping, --debug-view, --background transparent), parsed into gpu::RenderOptions in one place so another
-// command or a batch job can take the same list.
+// --tone-mapping, --debug-view, --background transparent), parsed into gpu::RenderOptions in one place so
+// another command or a batch job can take the same list.
 #pragma once
 
 #include "app/cli.hpp"

@@ -2,6 +2,7 @@
 
 #include "gpu/shader.hpp"
 #include "gpu/shader_sources.hpp"
+#include "gpu/uv_transform.hpp"
 
 #include <glm/gtc/type_ptr.hpp>
 
@@ -27,18 +28,6 @@ constexpr GLint kIblLutUnit = 8;
 constexpr GLint kIblIrradianceUnit = 9;
 constexpr const char* kSlotNames[5] = {"u_base_color_slot", "u_metallic_roughness_slot", "u_normal_slot",
                                        "u_occlusion_slot", "u_emissive_slot"};
-
-// KHR_texture_transform: uv' = T(offset) * R(rotation) * S(scale) * (u, v, 1). R has the columns
-// (cos, -sin, 0) and (sin, cos, 0): counter-clockwise as seen in the image, whose v axis points down.
-// (The extension's GLSL sample has the transpose; the Khronos TextureTransformTest model shows its red
-// "opposite direction" marker with that one and the green one with this; three.js agrees.)
-glm::mat3 uv_transform(const scene::TextureTransform& t) {
-  const float c = std::cos(t.rotation), s = std::sin(t.rotation);
-  const glm::mat3 translation(1, 0, 0, 0, 1, 0, t.offset.x, t.offset.y, 1);
-  const glm::mat3 rotation(c, -s, 0, s, c, 0, 0, 0, 1);
-  const glm::mat3 scale(t.scale.x, 0, 0, 0, t.scale.y, 0, 0, 0, 1);
-  return translation * rotation * scale;
-}
 
 // The KHR_lights_punctual spot attenuation as (scale, offset): saturate(cos * scale + offset).
 glm::vec2 spot_cone(float inner, float outer) {

@@ -3,6 +3,7 @@
 #include "gpu/morph_selection.hpp"
 #include "gpu/shader.hpp"
 #include "gpu/shader_sources.hpp"
+#include "gpu/uv_transform.hpp"
 
 #include <glm/gtc/type_ptr.hpp>
 
@@ -14,14 +15,6 @@ namespace {
 
 // Texture units as Renderer uses them (skin.vert reads the palette and morph deltas there).
 constexpr GLint kBaseColorUnit = 0, kPaletteUnit = 1, kMorphUnit = 2;
-
-// KHR_texture_transform as 3x3, T * R * S: the same matrix as Renderer's (renderer.cpp, uv_transform),
-// so a MASK texture cuts the same edge in both passes.
-glm::mat3 uv_transform(const scene::TextureTransform& t) {
-  const float c = std::cos(t.rotation), s = std::sin(t.rotation);
-  return glm::mat3(1, 0, 0, 0, 1, 0, t.offset.x, t.offset.y, 1) * glm::mat3(c, -s, 0, s, c, 0, 0, 0, 1) *
-         glm::mat3(t.scale.x, 0, 0, 0, t.scale.y, 0, 0, 0, 1);
-}
 
 const scene::Material kDefaultMaterial;
 

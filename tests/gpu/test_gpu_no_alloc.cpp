@@ -8,8 +8,8 @@
 
 #include "../support/count_allocations.hpp"
 #include "gpu/debug_lines.hpp"
-#include "gpu/ground.hpp"
 #include "gpu/environment.hpp"
+#include "gpu/ground.hpp"
 #include "gpu/renderer.hpp"
 #include "gpu_test_util.hpp"
 
