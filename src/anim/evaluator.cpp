@@ -37,6 +37,18 @@ bool sampler_ok(const scene::Sampler& s) {
   return s.values.size() >= s.times.size() * per_key * static_cast<size_t>(s.components);
 }
 
+// Sorts linear channels by timeline (stable) so that channels of one timeline are sampled together,
+// unless two of them drive the same floats (invalid glTF, but then the later one must still win, so the
+// order stays).
+template <class Iterator>
+void sort_by_timeline(Iterator first, Iterator last) {
+  std::vector<int> outs;
+  for (auto c = first; c != last; ++c) outs.push_back(c->out);
+  std::sort(outs.begin(), outs.end());
+  if (std::adjacent_find(outs.begin(), outs.end()) != outs.end()) return;
+  std::stable_sort(first, last, [](const auto& a, const auto& b) { return a.timeline < b.timeline; });
+}
+
 }  // namespace
 
 // One LINEAR rotation channel: its clamped key, or the slerp along its key pair's arc.
@@ -205,17 +217,9 @@ Evaluator::Evaluator(const scene::Asset& asset) : asset_(asset) {
     }
     ranges.generic.end = static_cast<int>(channels_.size());
     ranges.vec3.end = static_cast<int>(vec3_channels_.size());
-    // Runs of one timeline: the channels sorted by timeline (stable), unless two of them drive the same
-    // floats (invalid glTF, but then the later one must still win, so the order stays).
+    // Runs of one timeline: the channels sorted by timeline (stable; sort_by_timeline says when not).
     {
-      const auto first = vec3_channels_.begin() + ranges.vec3.begin, last = vec3_channels_.end();
-      std::vector<int> outs;
-      for (auto c = first; c != last; ++c) outs.push_back(c->out);
-      std::sort(outs.begin(), outs.end());
-      if (std::adjacent_find(outs.begin(), outs.end()) == outs.end())
-        std::stable_sort(first, last, [](const LinearChannel& a, const LinearChannel& b) {
-          return a.timeline < b.timeline;
-        });
+      sort_by_timeline(vec3_channels_.begin() + ranges.vec3.begin, vec3_channels_.end());
       ranges.vec3_runs.begin = static_cast<int>(vec3_runs_.size());
       for (int i = ranges.vec3.begin; i < ranges.vec3.end;) {
         int j = i + 1;
@@ -226,16 +230,8 @@ Evaluator::Evaluator(const scene::Asset& asset) : asset_(asset) {
       ranges.vec3_runs.end = static_cast<int>(vec3_runs_.size());
     }
     ranges.rotation.end = static_cast<int>(rotation_channels_.size());
-    {  // sets of one timeline where possible: the channels sorted by timeline (as the vec3 runs)
-      const auto first = rotation_channels_.begin() + ranges.rotation.begin, last = rotation_channels_.end();
-      std::vector<int> outs;
-      for (auto c = first; c != last; ++c) outs.push_back(c->out);
-      std::sort(outs.begin(), outs.end());
-      if (std::adjacent_find(outs.begin(), outs.end()) == outs.end())
-        std::stable_sort(first, last, [](const LinearChannel& a, const LinearChannel& b) {
-          return a.timeline < b.timeline;
-        });
-    }
+    // Sets of one timeline where possible: the channels sorted by timeline (as the vec3 runs).
+    sort_by_timeline(rotation_channels_.begin() + ranges.rotation.begin, rotation_channels_.end());
     ranges.rotation_sets.begin = static_cast<int>(rotation_sets_.size());
     for (int i = ranges.rotation.begin; i < ranges.rotation.end; i += 4) {
       RotationSet set{};
